@@ -1,0 +1,30 @@
+#include "planner/errors.h"
+
+#include <sstream>
+
+namespace fleetplan::planner {
+
+std::string format_diagnostic(const SourceLocation& where, const std::string& severity,
+                              const std::string& message) {
+  std::ostringstream out;
+  if (!where.file.empty()) out << where.file << ":";
+  if (where.known()) out << where.line << ":" << where.column << ":";
+  if (!where.file.empty() || where.known()) out << " ";
+  out << severity << ": " << message;
+  if (where.known() && !where.line_text.empty()) {
+    out << "\n  " << where.line_text << "\n  ";
+    // Keep tabs so the caret lines up under the same glyph in a terminal.
+    for (int i = 1; i < where.column && i - 1 < static_cast<int>(where.line_text.size()); ++i) {
+      out << (where.line_text[i - 1] == '\t' ? '\t' : ' ');
+    }
+    out << "^";
+  }
+  return out.str();
+}
+
+InputError::InputError(SourceLocation where, std::string message)
+    : std::runtime_error(format_diagnostic(where, "error", message)),
+      where_(std::move(where)),
+      message_(std::move(message)) {}
+
+}  // namespace fleetplan::planner
