@@ -1,0 +1,5 @@
+add_library(fleetplan_decompose
+  deorder.cc
+)
+target_link_libraries(fleetplan_decompose PUBLIC fleetplan_planner_core PRIVATE fleetplan_warnings)
+target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_decompose)
