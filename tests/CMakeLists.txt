@@ -16,7 +16,7 @@ function(fleetplan_add_test name)
 endfunction()
 
 foreach(dir IN ITEMS planner planner/pddl planner/normalize planner/ground planner/validate
-                     planner/heuristics planner/search dispatcher dispatcher/model dispatcher/io
+                     planner/heuristics planner/search planner/temporal dispatcher dispatcher/model dispatcher/io
                      dispatcher/policies dispatcher/sim dispatcher/report dispatcher/decompose
                      app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
