@@ -1,0 +1,33 @@
+// A scenario: the fleet, the map, the tasks and their release times, and run settings.
+// Read from YAML by io/scenario_reader.h; the reference of every field is in README.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dispatcher/model/road_map.h"
+#include "dispatcher/model/robot.h"
+#include "dispatcher/model/task.h"
+
+namespace fleetplan::dispatcher {
+
+struct AuctionSettings {
+  // Bid increment slack of eq. 12; the paper suggests epsilon < 1/n (n = number of robots).
+  // <= 0 means "use 1 / (n + 1)".
+  double epsilon = 0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source_file;  // for messages
+  Map map;
+  std::vector<Robot> robots;
+  std::vector<Task> tasks;  // sorted by release time by the reader
+  AuctionSettings auction;
+  std::uint64_t seed = 1;   // for anything random in a run (ties are broken deterministically)
+  double time_limit = 1e9;  // simulated minutes after which the run stops (reported)
+};
+
+}  // namespace fleetplan::dispatcher

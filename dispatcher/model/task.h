@@ -1,0 +1,57 @@
+// Tasks and their action graphs.
+//
+// The paper's Task = <TaskID, Actions, ReleaseTime, Deadline, Description, Priority>, and
+// action = <capability, location> (METHOD.md, "Model"), plus what execution needs: a duration
+// (execution time at the location; travel is extra), a binding group (actions of one task that
+// name the same abstract robot in the plan must go to one physical robot), and ordering edges.
+// Until the end-to-end issue produces action graphs from plans, scenarios give them directly.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dispatcher/model/geometry.h"
+
+namespace fleetplan::dispatcher {
+
+constexpr double kNoDeadline = std::numeric_limits<double>::infinity();
+
+struct Action {
+  std::string name;        // unique within its task, e.g. "pick"
+  std::string capability;  // the one capability it needs
+  Location location;
+  double duration = 0;         // minutes of execution at the location
+  std::string binding_group;   // empty: none; same non-empty group = same robot
+  std::string robot_type;      // abstract robot type from the plan (informative); may be empty
+};
+
+// Actions of one task with ordering edges (pred, succ): succ may start only when pred is done.
+// Boost.Graph holds the graph; validate() rejects cycles.
+struct ActionGraph {
+  std::vector<Action> actions;
+  std::vector<std::pair<int, int>> edges;  // indices into actions
+
+  // Throws std::invalid_argument naming the cycle's actions, or a bad edge index.
+  void validate() const;
+  // A topological order of the action indices (Boost.Graph topological_sort).
+  std::vector<int> topological_order() const;
+  std::vector<std::vector<int>> predecessors() const;  // per action
+};
+
+enum class Priority : int { kNormal = 1, kEmergency = 2 };
+
+struct Task {
+  std::string id;
+  double release = 0;            // minutes
+  double deadline = kNoDeadline;  // minutes, absolute
+  Priority priority = Priority::kNormal;
+  double price_base = 10;  // price_base_j of eq. 9, shared by the task's actions
+  std::string description;
+  ActionGraph graph;
+
+  bool is_emergency() const { return priority == Priority::kEmergency; }
+};
+
+}  // namespace fleetplan::dispatcher

@@ -1,0 +1,137 @@
+#include "dispatcher/policies/auction_round.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace fleetplan::dispatcher {
+namespace {
+
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+// Prices never fall below 0, so only pairs with v_ij > 0 can ever have a positive net value:
+// each robot scans just those (on a large map, the actions within its reach of value).
+struct Offer {
+  int action;
+  double value;
+};
+using Offers = std::vector<std::vector<Offer>>;
+
+// How many of a robot's best offers are kept sorted: bids rarely look further.
+constexpr int kSorted = 32;
+
+// The auction from an empty assignment at the given prices (algorithm 1, Jacobi form).
+void run_phase(const Offers& offers, double epsilon, AuctionRoundResult& result) {
+  const int n = static_cast<int>(offers.size());
+  const int m = static_cast<int>(result.prices.size());
+  Eigen::VectorXd& prices = result.prices;
+  result.robot_of_action.assign(m, -1);
+  result.action_of_robot.assign(n, -1);
+  std::vector<int> free_robots;
+  for (int i = 0; i < n; ++i) {
+    if (!offers[i].empty()) free_robots.push_back(i);
+  }
+  std::vector<double> best_bid(m, kNone);
+  std::vector<int> best_bidder(m, -1);
+  std::vector<int> touched;
+  std::vector<int> still_free;
+  std::vector<char> won(n, 0);
+
+  while (!free_robots.empty()) {
+    ++result.iterations;
+    touched.clear();
+    still_free.clear();
+    for (int i : free_robots) {
+      double best = kNone;
+      double second = kNone;
+      int best_j = -1;
+      // offers[i] starts with its kSorted best values in descending order (see below): once a
+      // value is no more than max(second, 0), no action after it can change the bid (prices
+      // are >= 0, so net <= value), and the scan stops.
+      const std::vector<Offer>& list = offers[i];
+      const int sorted = std::min<int>(kSorted, static_cast<int>(list.size()));
+      for (int k = 0; k < static_cast<int>(list.size()); ++k) {
+        const double limit = std::max(second, 0.0);
+        if ((k < sorted && list[k].value <= limit) ||
+            (k == sorted && list[sorted - 1].value <= limit)) {
+          break;
+        }
+        const double net = list[k].value - prices[list[k].action];
+        if (net > best || (net == best && list[k].action < best_j)) {
+          second = best;
+          best = net;
+          best_j = list[k].action;
+        } else if (net > second) {
+          second = net;
+        }
+      }
+      if (best_j < 0 || !(best > 0)) continue;  // nothing worth more than staying out: done
+      second = std::max(second, 0.0);
+      const double bid = prices[best_j] + (best - second) + epsilon;  // eqs. 10 and 12
+      ++result.bids;
+      if (best_bidder[best_j] < 0) touched.push_back(best_j);
+      if (bid > best_bid[best_j]) {  // ties keep the lower robot index (robots bid in order)
+        best_bid[best_j] = bid;
+        best_bidder[best_j] = i;
+      }
+      still_free.push_back(i);
+    }
+    if (touched.empty()) break;
+    // Winners: each action that received bids goes to its highest bidder.
+    for (int j : touched) {
+      const int winner = best_bidder[j];
+      const int previous = result.robot_of_action[j];
+      if (previous >= 0) {
+        result.action_of_robot[previous] = -1;
+        still_free.push_back(previous);
+      }
+      result.robot_of_action[j] = winner;
+      result.action_of_robot[winner] = j;
+      won[winner] = 1;
+      prices[j] = best_bid[j];
+      best_bid[j] = kNone;
+      best_bidder[j] = -1;
+    }
+    free_robots.clear();
+    for (int i : still_free) {
+      if (!won[i]) free_robots.push_back(i);
+      won[i] = 0;
+    }
+    for (int j : touched) won[result.robot_of_action[j]] = 0;
+    std::sort(free_robots.begin(), free_robots.end());
+  }
+}
+
+}  // namespace
+
+AuctionRoundResult auction_round(const Eigen::MatrixXd& values, double epsilon) {
+  if (!(epsilon > 0)) throw std::invalid_argument("auction_round: epsilon must be positive");
+  const int n = static_cast<int>(values.rows());
+  const int m = static_cast<int>(values.cols());
+  Offers offers(n);
+  const Eigen::MatrixXd by_robot = values.transpose();  // column i: robot i's values, contiguous
+  for (int i = 0; i < n; ++i) {
+    const double* row = by_robot.col(i).data();
+    std::vector<Offer>& list = offers[i];
+    list.reserve(static_cast<std::size_t>((by_robot.col(i).array() > 0).count()));
+    for (int j = 0; j < m; ++j) {
+      if (row[j] > 0) list.push_back(Offer{j, row[j]});
+    }
+  }
+  for (std::vector<Offer>& list : offers) {
+    const auto by_value = [](const Offer& a, const Offer& b) {
+      return a.value > b.value || (a.value == b.value && a.action < b.action);
+    };
+    const int sorted = std::min<int>(kSorted, static_cast<int>(list.size()));
+    if (sorted == 0) continue;
+    std::nth_element(list.begin(), list.begin() + (sorted - 1), list.end(), by_value);
+    std::sort(list.begin(), list.begin() + sorted, by_value);
+  }
+  AuctionRoundResult result;
+  result.prices = Eigen::VectorXd::Zero(m);
+  run_phase(offers, epsilon, result);
+  return result;
+}
+
+}  // namespace fleetplan::dispatcher

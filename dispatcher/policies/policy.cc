@@ -1,0 +1,54 @@
+#include "dispatcher/policies/policy.h"
+
+#include <fmt/format.h>
+
+#include <limits>
+#include <stdexcept>
+
+namespace fleetplan::dispatcher {
+
+Eigen::MatrixXd bid_values(const RoundProblem& problem) {
+  const int n = static_cast<int>(problem.robots.size());
+  const int m = static_cast<int>(problem.actions.size());
+  Eigen::MatrixXd values(n, m);
+  values.setConstant(-std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n; ++i) {
+    const Availability a = problem.robots[i].availability;
+    if (a == Availability::kInEmergency) continue;
+    for (int j = 0; j < m; ++j) {
+      const OfferedAction& action = problem.actions[j];
+      if (a == Availability::kInNormal && !action.emergency) continue;
+      const double c = problem.suitability(i, j);
+      if (c <= 0) continue;
+      values(i, j) = c * action.price_base * action.priority - problem.distance(i, j);
+    }
+  }
+  return values;
+}
+
+bool Policy::considers(const Candidate& robot, bool emergency_offered) const {
+  return robot.availability == Availability::kAvailable ||
+         (robot.availability == Availability::kInNormal && emergency_offered);
+}
+
+double assignment_value(const Eigen::MatrixXd& values, const std::vector<int>& robot_of_action) {
+  double total = 0;
+  for (int j = 0; j < static_cast<int>(robot_of_action.size()); ++j) {
+    if (robot_of_action[j] >= 0) total += values(robot_of_action[j], j);
+  }
+  return total;
+}
+
+std::unique_ptr<Policy> make_policy(const std::string& name) {
+  if (name == "auction") return make_auction_policy();
+  if (name == "greedy") return make_greedy_policy();
+  if (name == "optimal-round") return make_optimal_round_policy();
+  throw std::invalid_argument(
+      fmt::format("unknown policy '{}' (known: {})", name, fmt::join(policy_names(), ", ")));
+}
+
+std::vector<std::string> policy_names() {
+  return {"auction", "greedy", "optimal-round"};
+}
+
+}  // namespace fleetplan::dispatcher

@@ -1,0 +1,352 @@
+// The event loop: releases, trips, execution, preemption, completion. See simulator.h for the
+// rules; this file keeps them in one place (advance() and choose_target()).
+#include "dispatcher/sim/engine.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fleetplan::dispatcher::sim_detail {
+namespace {
+
+constexpr double kAtLocation = 1e-9;
+
+}  // namespace
+
+Engine::Engine(const Scenario& scenario, const SimulationOptions& options)
+    : scenario_(scenario), options_(options), policy_(make_policy(options.policy)) {
+  const int fleet = static_cast<int>(scenario.robots.size());
+  epsilon_ = scenario.auction.epsilon > 0 ? scenario.auction.epsilon : 1.0 / (fleet + 1);
+  robots_.resize(fleet);
+  for (int r = 0; r < fleet; ++r) robots_[r].position = scenario.robots[r].start;
+  dirty_.assign(fleet, 0);
+  tasks_.resize(scenario.tasks.size());
+  for (int t = 0; t < static_cast<int>(scenario.tasks.size()); ++t) {
+    const ActionGraph& graph = scenario.tasks[t].graph;
+    const std::vector<int> order = graph.topological_order();  // throws on a cycle
+    const int base = static_cast<int>(actions_.size());
+    for (int a = 0; a < static_cast<int>(graph.actions.size()); ++a) {
+      ActionState state;
+      state.task = t;
+      state.index = a;
+      state.action = &graph.actions[a];
+      state.remaining = graph.actions[a].duration;
+      actions_.push_back(std::move(state));
+      tasks_[t].actions.push_back(base + a);
+    }
+    for (int rank = 0; rank < static_cast<int>(order.size()); ++rank) {
+      actions_[base + order[rank]].topo_rank = rank;
+    }
+    for (const auto& [pred, succ] : graph.edges) {
+      actions_[base + pred].successors.push_back(base + succ);
+      ++actions_[base + succ].preds_left;
+    }
+    // Binding groups: the member first in topological order stands for the group.
+    for (int a : order) {
+      ActionState& member = actions_[base + a];
+      const std::string& group = member.action->binding_group;
+      member.group_rep = base + a;
+      if (!group.empty()) {
+        for (int b : order) {
+          if (graph.actions[b].binding_group == group) {
+            member.group_rep = base + b;
+            break;
+          }
+        }
+      }
+      actions_[member.group_rep].group.push_back(base + a);
+    }
+    tasks_[t].left = static_cast<int>(graph.actions.size());
+  }
+  index_capabilities();
+  result_.policy = policy_->name();
+  result_.scenario = scenario.name;
+}
+
+void Engine::push(double time, QueuedKind kind, int index, std::uint64_t token) {
+  queue_.push(QueuedEvent{time, kind, index, token, seq_++});
+}
+
+SimulationResult Engine::run() {
+  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+    push(scenario_.tasks[t].release, QueuedKind::kRelease, t, 0);
+  }
+  bool stopped = false;
+  while (true) {
+    if (queue_.empty()) {
+      // Quiet fleet, free actions left: one more round; the run ends if nobody takes any.
+      if (open_reps_.empty() || allocation_round() == 0) break;
+    } else {
+      const double time = queue_.top().time;
+      if (time > scenario_.time_limit) {
+        stopped = true;
+        now_ = scenario_.time_limit;
+        break;
+      }
+      now_ = time;
+      bool trigger = false;
+      while (!queue_.empty() && queue_.top().time == time) {
+        const QueuedEvent event = queue_.top();
+        queue_.pop();
+        switch (event.kind) {
+          case QueuedKind::kRelease:
+            release(event.index);
+            trigger = true;
+            break;
+          case QueuedKind::kArrive:
+            if (event.token == robots_[event.index].token) arrive(event.index);
+            break;
+          case QueuedKind::kFinish:
+            if (event.token == robots_[event.index].token) {
+              finish(event.index);
+              trigger = true;
+            }
+            break;
+        }
+      }
+      // Robots re-decide first, so that the round sees who is executing and who waits.
+      for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+        if (dirty_[r]) {
+          dirty_[r] = 0;
+          advance(r);
+        }
+      }
+      if (trigger && !open_reps_.empty()) allocation_round();
+    }
+    for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+      if (dirty_[r]) {
+        dirty_[r] = 0;
+        advance(r);
+      }
+    }
+  }
+  finalize(stopped);
+  return std::move(result_);
+}
+
+void Engine::release(int t) {
+  TaskRun& task = tasks_[t];
+  task.released = true;
+  emit_task(EventKind::kTaskReleased, t,
+            fmt::format("{} actions, priority {}", task.actions.size(),
+                        static_cast<int>(scenario_.tasks[t].priority)));
+  for (int id : task.actions) actions_[id].status = ActionStatus::kOpen;
+  mark_impossible(t);
+  std::vector<int> reps;
+  for (int id : task.actions) {
+    if (actions_[id].status == ActionStatus::kOpen && actions_[id].group_rep == id)
+      reps.push_back(id);
+  }
+  std::sort(reps.begin(), reps.end(),
+            [&](int a, int b) { return actions_[a].topo_rank < actions_[b].topo_rank; });
+  open_reps_.insert(open_reps_.end(), reps.begin(), reps.end());
+  if (task.left == 0) {  // an empty task is done on release
+    task.done = true;
+    task.completion = now_;
+    emit_task(EventKind::kTaskCompleted, t);
+  }
+}
+
+bool Engine::is_emergency(int action) const {
+  return scenario_.tasks[actions_[action].task].is_emergency();
+}
+
+int Engine::choose_target(const RobotRun& robot) const {
+  for (int a : robot.agenda) {
+    if (is_emergency(a) && ready(a)) return a;
+  }
+  for (int a : robot.agenda) {
+    if (ready(a)) return a;
+  }
+  for (int a : robot.agenda) {
+    if (is_emergency(a)) return a;
+  }
+  return robot.agenda.empty() ? -1 : robot.agenda.front();
+}
+
+Location Engine::current_location(int r) const {
+  const RobotRun& robot = robots_[r];
+  if (robot.state != RobotState::kTravelling || robot.arrive <= robot.depart) return robot.position;
+  const double f = std::clamp((now_ - robot.depart) / (robot.arrive - robot.depart), 0.0, 1.0);
+  Location here;
+  here.point.x = robot.position.point.x + f * (robot.destination.point.x - robot.position.point.x);
+  here.point.y = robot.position.point.y + f * (robot.destination.point.y - robot.position.point.y);
+  return here;
+}
+
+bool Engine::at_location(int r, int action) const {
+  if (scenario_.robots[r].is_fixed()) return true;  // acts within reach (checked at release)
+  return scenario_.map.distance(robots_[r].position, actions_[action].action->location) <=
+         kAtLocation;
+}
+
+void Engine::advance(int r) {
+  RobotRun& robot = robots_[r];
+  int target = choose_target(robot);
+  if (robot.state == RobotState::kExecuting) {
+    // Only a ready emergency action interrupts execution (preemption), and only of a normal one.
+    if (target == robot.target || is_emergency(robot.target) || !is_emergency(target)) return;
+    pause(r);
+    target = choose_target(robot);
+  }
+  if (robot.state == RobotState::kTravelling) {
+    if (target == robot.target) return;
+    if (scenario_.map.is_road_map()) return;  // re-decides on arrival
+    const Location here = current_location(r);
+    close_segment(r);
+    ++robot.token;
+    robot.position = here;
+    robot.state = RobotState::kIdle;
+  }
+  if (target < 0) {
+    close_segment(r);
+    robot.state = RobotState::kIdle;
+    robot.target = -1;
+    return;
+  }
+  if (robot.state == RobotState::kWaiting && target == robot.target && !ready(target)) return;
+  robot.target = target;
+  if (!at_location(r, target)) {
+    depart(r, target);
+  } else if (ready(target)) {
+    start(r, target);
+  } else {
+    close_segment(r);
+    robot.state = RobotState::kWaiting;
+    open_segment(r, SegmentKind::kWait, target);
+  }
+}
+
+void Engine::depart(int r, int action) {
+  RobotRun& robot = robots_[r];
+  close_segment(r);
+  const Location& to = actions_[action].action->location;
+  const double distance = scenario_.map.distance(robot.position, to);
+  robot.state = RobotState::kTravelling;
+  robot.destination = to;
+  robot.depart = now_;
+  robot.arrive = now_ + distance / scenario_.robots[r].speed;
+  open_segment(r, SegmentKind::kTravel, action);
+  emit(EventKind::kDeparted, r, action, fmt::format("distance {:.3f}", distance));
+  push(robot.arrive, QueuedKind::kArrive, r, ++robot.token);
+}
+
+void Engine::arrive(int r) {
+  RobotRun& robot = robots_[r];
+  close_segment(r);
+  robot.position = robot.destination;
+  robot.state = RobotState::kIdle;
+  emit(EventKind::kArrived, r, robot.target);
+  dirty_[r] = 1;
+}
+
+void Engine::start(int r, int action) {
+  RobotRun& robot = robots_[r];
+  ActionState& state = actions_[action];
+  close_segment(r);
+  robot.state = RobotState::kExecuting;
+  robot.target = action;
+  robot.exec_start = now_;
+  if (state.started) {
+    emit(EventKind::kResumed, r, action, fmt::format("{:.3f} min left", state.remaining));
+  } else {
+    state.started = true;
+    state.first_start = now_;
+    TaskRun& task = tasks_[state.task];
+    if (task.first_start < 0) task.first_start = now_;
+    emit(EventKind::kStarted, r, action);
+  }
+  open_segment(r, SegmentKind::kExecute, action);
+  push(now_ + state.remaining, QueuedKind::kFinish, r, ++robot.token);
+}
+
+void Engine::pause(int r) {
+  RobotRun& robot = robots_[r];
+  ActionState& state = actions_[robot.target];
+  state.remaining = std::max(0.0, state.remaining - (now_ - robot.exec_start));
+  close_segment(r);
+  ++robot.token;  // cancels the scheduled finish
+  robot.state = RobotState::kIdle;
+  emit(EventKind::kPreempted, r, robot.target, fmt::format("{:.3f} min left", state.remaining));
+}
+
+void Engine::finish(int r) {
+  RobotRun& robot = robots_[r];
+  const int id = robot.target;
+  ActionState& state = actions_[id];
+  close_segment(r);
+  state.status = ActionStatus::kDone;
+  state.remaining = 0;
+  state.end = now_;
+  robot.agenda.erase(std::find(robot.agenda.begin(), robot.agenda.end(), id));
+  robot.state = RobotState::kIdle;
+  robot.target = -1;
+  emit(EventKind::kCompleted, r, id);
+  for (int succ : state.successors) --actions_[succ].preds_left;
+  TaskRun& task = tasks_[state.task];
+  if (--task.left == 0) {
+    task.done = true;
+    task.completion = now_;
+    emit_task(EventKind::kTaskCompleted, state.task);
+    const double deadline = scenario_.tasks[state.task].deadline;
+    if (now_ > deadline) {
+      task.missed = true;
+      emit_task(EventKind::kDeadlineMissed, state.task,
+                fmt::format("finished at {:.3f}, deadline {:.3f}", now_, deadline));
+    }
+  }
+  // A finished predecessor may let any robot start: everybody not executing re-decides.
+  for (int other = 0; other < static_cast<int>(robots_.size()); ++other) {
+    if (robots_[other].state != RobotState::kExecuting) dirty_[other] = 1;
+  }
+}
+
+void Engine::open_segment(int r, SegmentKind kind, int action) {
+  RobotRun& robot = robots_[r];
+  robot.segment_open = true;
+  robot.segment_kind = kind;
+  robot.segment_start = now_;
+  robot.segment_action = action;
+}
+
+void Engine::close_segment(int r) {
+  RobotRun& robot = robots_[r];
+  if (!robot.segment_open) return;
+  robot.segment_open = false;
+  if (now_ <= robot.segment_start) return;
+  const ActionState& state = actions_[robot.segment_action];
+  Segment segment;
+  segment.robot = scenario_.robots[r].name;
+  segment.kind = robot.segment_kind;
+  segment.start = robot.segment_start;
+  segment.end = now_;
+  segment.task = scenario_.tasks[state.task].id;
+  segment.action = state.action->name;
+  segment.emergency = is_emergency(robot.segment_action);
+  result_.segments.push_back(std::move(segment));
+}
+
+void Engine::emit(EventKind kind, int r, int action, std::string detail) {
+  Event event;
+  event.time = now_;
+  event.kind = kind;
+  if (r >= 0) event.robot = scenario_.robots[r].name;
+  if (action >= 0) {
+    event.task = scenario_.tasks[actions_[action].task].id;
+    event.action = actions_[action].action->name;
+  }
+  event.detail = std::move(detail);
+  result_.events.push_back(std::move(event));
+}
+
+void Engine::emit_task(EventKind kind, int t, std::string detail) {
+  Event event;
+  event.time = now_;
+  event.kind = kind;
+  event.task = scenario_.tasks[t].id;
+  event.detail = std::move(detail);
+  result_.events.push_back(std::move(event));
+}
+
+}  // namespace fleetplan::dispatcher::sim_detail

@@ -1,0 +1,137 @@
+// Invariants of a run, checked from the result alone (tests run them on random scenarios).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "dispatcher/sim/simulator.h"
+
+namespace fleetplan::dispatcher {
+namespace {
+
+constexpr double kSlack = 1e-6;
+
+using Key = std::pair<std::string, std::string>;  // task id, action name
+
+}  // namespace
+
+std::vector<std::string> check_invariants(const Scenario& scenario,
+                                          const SimulationResult& result) {
+  std::vector<std::string> problems;
+  auto fail = [&](std::string message) { problems.push_back(std::move(message)); };
+
+  for (std::size_t k = 1; k < result.events.size(); ++k) {
+    if (result.events[k].time < result.events[k - 1].time) {
+      fail(fmt::format("event {} at {} comes after one at {}", k, result.events[k].time,
+                       result.events[k - 1].time));
+      break;
+    }
+  }
+
+  // No action held by two robots: an action is assigned again only after it was given back.
+  std::map<Key, std::string> holder;
+  for (const Event& event : result.events) {
+    const Key key{event.task, event.action};
+    if (event.kind == EventKind::kAssigned) {
+      auto [it, inserted] = holder.try_emplace(key, event.robot);
+      if (!inserted && !it->second.empty()) {
+        fail(fmt::format("{}/{} assigned to {} while {} holds it", event.task, event.action,
+                         event.robot, it->second));
+      }
+      it->second = event.robot;
+    } else if (event.kind == EventKind::kUnassigned) {
+      holder[key].clear();
+    }
+  }
+
+  // No robot doing two things at once; every execute segment by the action's robot.
+  std::map<std::string, std::vector<const Segment*>> by_robot;
+  std::map<Key, double> executed;
+  std::map<Key, std::set<std::string>> executors;
+  for (const Segment& segment : result.segments) {
+    if (segment.end < segment.start)
+      fail(fmt::format("segment of {} ends before it starts", segment.robot));
+    by_robot[segment.robot].push_back(&segment);
+    if (segment.kind == SegmentKind::kExecute) {
+      executed[{segment.task, segment.action}] += segment.end - segment.start;
+      executors[{segment.task, segment.action}].insert(segment.robot);
+    }
+  }
+  for (auto& [robot, segments] : by_robot) {
+    std::sort(segments.begin(), segments.end(),
+              [](const Segment* a, const Segment* b) { return a->start < b->start; });
+    for (std::size_t k = 1; k < segments.size(); ++k) {
+      if (segments[k]->start < segments[k - 1]->end - kSlack) {
+        fail(fmt::format("{} does two things at once: {}/{} [{}, {}) and {}/{} [{}, {})", robot,
+                         segments[k - 1]->task, segments[k - 1]->action, segments[k - 1]->start,
+                         segments[k - 1]->end, segments[k]->task, segments[k]->action,
+                         segments[k]->start, segments[k]->end));
+      }
+    }
+  }
+  for (const auto& [key, robots] : executors) {
+    if (robots.size() > 1)
+      fail(fmt::format("{}/{} executed by several robots", key.first, key.second));
+  }
+
+  std::map<Key, const ActionOutcome*> outcomes;
+  for (const ActionOutcome& outcome : result.actions)
+    outcomes[{outcome.task, outcome.action}] = &outcome;
+  std::map<std::string, const TaskOutcome*> tasks;
+  for (const TaskOutcome& task : result.tasks) tasks[task.id] = &task;
+
+  for (const Task& task : scenario.tasks) {
+    const ActionGraph& graph = task.graph;
+    std::map<std::string, std::string> group_robot;
+    for (const Action& action : graph.actions) {
+      auto it = outcomes.find({task.id, action.name});
+      if (it == outcomes.end()) {
+        fail(fmt::format("{}/{} has no outcome", task.id, action.name));
+        continue;
+      }
+      const ActionOutcome& outcome = *it->second;
+      if (!outcome.done && outcome.reason.empty()) {
+        fail(fmt::format("{}/{} not done and no reason given", task.id, action.name));
+      }
+      if (outcome.done) {
+        if (outcome.start < task.release - kSlack) {
+          fail(fmt::format("{}/{} started before its task's release", task.id, action.name));
+        }
+        const double ran =
+            executed.count({task.id, action.name}) ? executed[{task.id, action.name}] : 0;
+        if (std::abs(ran - action.duration) > 1e-6 * std::max(1.0, action.duration)) {
+          fail(fmt::format("{}/{} executed for {} min, its duration is {}", task.id, action.name,
+                           ran, action.duration));
+        }
+      }
+      if (!action.binding_group.empty() && !outcome.robot.empty()) {
+        auto [g, inserted] = group_robot.try_emplace(action.binding_group, outcome.robot);
+        if (!inserted && g->second != outcome.robot) {
+          fail(fmt::format("binding group {} of task {} split between {} and {}",
+                           action.binding_group, task.id, g->second, outcome.robot));
+        }
+      }
+    }
+    for (const auto& [pred, succ] : graph.edges) {
+      const ActionOutcome* before = outcomes[{task.id, graph.actions[pred].name}];
+      const ActionOutcome* after = outcomes[{task.id, graph.actions[succ].name}];
+      if (!before || !after || !after->done) continue;
+      if (!before->done || after->start < before->end - kSlack) {
+        fail(fmt::format("{}/{} started at {} before its predecessor {} was done", task.id,
+                         after->action, after->start, before->action));
+      }
+    }
+    auto t = tasks.find(task.id);
+    if (t == tasks.end()) {
+      fail(fmt::format("task {} has no outcome", task.id));
+    } else if (t->second->done && t->second->completion > task.deadline + kSlack &&
+               !t->second->deadline_missed) {
+      fail(fmt::format("task {} finished after its deadline, not counted as missed", task.id));
+    }
+  }
+  return problems;
+}
+
+}  // namespace fleetplan::dispatcher

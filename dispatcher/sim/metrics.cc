@@ -1,0 +1,84 @@
+// Metrics of one run (result.h), from the Gantt segments and the outcomes alone, so that a
+// report can recompute them from a saved result.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "dispatcher/sim/simulator.h"
+
+namespace fleetplan::dispatcher {
+
+Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result) {
+  Metrics metrics;
+  std::map<std::string, int> index;
+  for (const Robot& robot : scenario.robots) {
+    index.emplace(robot.name, static_cast<int>(metrics.robots.size()));
+    metrics.robots.push_back(RobotMetrics{robot.name});
+  }
+  for (const Segment& segment : result.segments) {
+    auto it = index.find(segment.robot);
+    if (it == index.end()) continue;
+    RobotMetrics& robot = metrics.robots[it->second];
+    const double length = segment.end - segment.start;
+    switch (segment.kind) {
+      case SegmentKind::kTravel:
+        robot.travel += length;
+        break;
+      case SegmentKind::kWait:
+        robot.wait += length;
+        break;
+      case SegmentKind::kExecute:
+        robot.busy += length;
+        break;
+    }
+  }
+  for (const ActionOutcome& action : result.actions) {
+    if (action.done) {
+      metrics.makespan = std::max(metrics.makespan, action.end);
+      auto it = index.find(action.robot);
+      if (it != index.end()) ++metrics.robots[it->second].actions_done;
+    } else {
+      ++metrics.actions_not_done;
+    }
+  }
+  for (RobotMetrics& robot : metrics.robots) {
+    robot.idle = std::max(0.0, metrics.makespan - robot.wait - robot.travel - robot.busy);
+    metrics.total_wait += robot.wait;
+    metrics.total_travel += robot.travel;
+    metrics.total_busy += robot.busy;
+    metrics.total_idle += robot.idle;
+  }
+  int started = 0, completed = 0, emergencies = 0;
+  for (const TaskOutcome& task : result.tasks) {
+    ++metrics.tasks_total;
+    if (task.first_start >= 0) {
+      ++started;
+      metrics.mean_response += task.first_start - task.release;
+      if (task.emergency) {
+        ++emergencies;
+        metrics.emergency_response += task.first_start - task.release;
+      }
+    }
+    if (task.done) {
+      ++completed;
+      ++metrics.tasks_done;
+      metrics.mean_completion += task.completion - task.release;
+    }
+    if (task.deadline_missed) ++metrics.deadline_misses;
+  }
+  if (started > 0) metrics.mean_response /= started;
+  if (completed > 0) metrics.mean_completion /= completed;
+  if (emergencies > 0) metrics.emergency_response /= emergencies;
+  const int n = static_cast<int>(metrics.robots.size());
+  if (n > 0) {
+    const double mean = metrics.total_busy / n;
+    double variance = 0;
+    for (const RobotMetrics& robot : metrics.robots)
+      variance += (robot.busy - mean) * (robot.busy - mean);
+    variance /= n;
+    metrics.busy_cv = mean > 0 ? std::sqrt(variance) / mean : 0.0;
+  }
+  return metrics;
+}
+
+}  // namespace fleetplan::dispatcher

@@ -1,0 +1,119 @@
+// What one simulated run produces: the event log, the per-robot timeline (for the Gantt chart),
+// the fate of every action and task, auction statistics and the metrics.
+//
+// The simulator (sim/simulator.h) fills it; report/ renders it (table, SVG, JSON, JSON lines).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fleetplan::dispatcher {
+
+enum class EventKind {
+  kTaskReleased,
+  kAuction,             // an allocation round ran (detail: actions, bidders, iterations)
+  kAssigned,            // robot now holds action
+  kUnassigned,          // robot gave an action back (e.g. a fault in a later issue)
+  kDeparted,            // robot starts travelling to the action's location
+  kArrived,             // robot reached the location
+  kStarted,             // execution began
+  kPreempted,           // robot paused this (normal) action for an emergency one
+  kResumed,             // robot resumed the paused action
+  kCompleted,           // action done
+  kTaskCompleted,       // last action of the task done
+  kDeadlineMissed,      // a task finished after (or is still open at) its deadline
+  kActionUnassignable,  // reported with a reason: no capable robot, unreachable, ...
+};
+const char* to_string(EventKind kind);
+
+struct Event {
+  double time = 0;
+  EventKind kind = EventKind::kTaskReleased;
+  std::string robot;   // may be empty
+  std::string task;    // may be empty
+  std::string action;  // may be empty
+  std::string detail;  // human-readable extra information
+};
+
+enum class SegmentKind { kTravel, kWait, kExecute };
+const char* to_string(SegmentKind kind);
+
+// One bar of the Gantt chart: robot did `kind` for `action` of `task` over [start, end).
+struct Segment {
+  std::string robot;
+  SegmentKind kind = SegmentKind::kExecute;
+  double start = 0;
+  double end = 0;
+  std::string task;
+  std::string action;
+  bool emergency = false;
+};
+
+struct ActionOutcome {
+  std::string task;
+  std::string action;
+  std::string robot;  // who did it; empty if nobody
+  bool done = false;
+  double start = -1;  // first execution start
+  double end = -1;    // completion
+  std::string reason;  // why not done (e.g. "no robot has capability weld")
+};
+
+struct TaskOutcome {
+  std::string id;
+  bool emergency = false;
+  double release = 0;
+  double deadline = 0;   // +inf when none
+  double first_start = -1;  // first execution start of any of its actions
+  double completion = -1;   // when its last action finished; -1 if not done
+  bool done = false;
+  bool deadline_missed = false;
+};
+
+struct RobotMetrics {
+  std::string robot;
+  double wait = 0;    // at an action's location, waiting for a predecessor (METHOD.md)
+  double travel = 0;
+  double busy = 0;    // executing
+  double idle = 0;    // makespan - wait - travel - busy
+  int actions_done = 0;
+};
+
+struct Metrics {
+  double total_wait = 0;  // the paper's metric, first
+  std::vector<RobotMetrics> robots;
+  double total_travel = 0;
+  double total_busy = 0;
+  double total_idle = 0;
+  double mean_response = 0;     // release -> first start, over tasks that started
+  double mean_completion = 0;   // release -> completion, over completed tasks
+  double emergency_response = 0;  // mean release -> first start over emergency tasks (0 if none)
+  double makespan = 0;          // last completion time
+  int deadline_misses = 0;
+  double busy_cv = 0;  // coefficient of variation of per-robot busy time (load balance)
+  int tasks_done = 0;
+  int tasks_total = 0;
+  int actions_not_done = 0;  // each reported with a reason in ActionOutcome
+};
+
+struct RoundStatistics {
+  double time = 0;   // simulated minute
+  int actions = 0;   // actions on offer
+  int bidders = 0;   // robots allowed to bid
+  int iterations = 0;  // bids placed (auction) or augmentations (optimal-round)
+  double seconds = 0;  // wall time of the round
+  double total_value = 0;  // sum of v_ij of the assignments made
+};
+
+struct SimulationResult {
+  std::string policy;
+  std::string scenario;
+  std::vector<Event> events;  // in time order
+  std::vector<Segment> segments;
+  std::vector<ActionOutcome> actions;
+  std::vector<TaskOutcome> tasks;
+  std::vector<RoundStatistics> rounds;
+  Metrics metrics;
+};
+
+}  // namespace fleetplan::dispatcher

@@ -1,0 +1,229 @@
+// Allocation rounds: what is on offer, who may take part, the matrices of eq. 9, applying the
+// policy's answer; and the check at release that somebody can ever do an action.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "dispatcher/sim/engine.h"
+
+namespace fleetplan::dispatcher::sim_detail {
+namespace {
+
+constexpr double kReachSlack = 1e-9;
+
+}  // namespace
+
+void Engine::index_capabilities() {
+  std::map<std::string, int> ids;
+  auto id_of = [&](const std::string& name) {
+    auto [it, inserted] = ids.try_emplace(name, static_cast<int>(ids.size()));
+    if (inserted) capability_names_.push_back(name);
+    return it->second;
+  };
+  for (ActionState& state : actions_) {
+    for (int member : state.group) {
+      const int id = id_of(actions_[member].action->capability);
+      if (std::find(state.capability_ids.begin(), state.capability_ids.end(), id) ==
+          state.capability_ids.end()) {
+        state.capability_ids.push_back(id);
+      }
+    }
+  }
+  for (const Robot& robot : scenario_.robots) {
+    for (const auto& [name, c] : robot.capabilities) id_of(name);
+  }
+  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+    robots_[r].suitability.assign(capability_names_.size(), 0.0);
+    for (const auto& [name, c] : scenario_.robots[r].capabilities) {
+      robots_[r].suitability[ids.at(name)] = c;
+    }
+  }
+}
+
+bool Engine::can_ever_do(int r, int rep) const {
+  const Robot& robot = scenario_.robots[r];
+  for (int id : actions_[rep].capability_ids) {
+    if (robots_[r].suitability[id] <= 0) return false;
+  }
+  for (int member : actions_[rep].group) {
+    const Location& where = actions_[member].action->location;
+    if (robot.is_fixed()) {
+      if (euclidean(robot.start.point, where.point) > robot.reach + kReachSlack) return false;
+    } else if (scenario_.map.is_road_map() &&
+               !std::isfinite(scenario_.map.distance(robot.start, where))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Engine::mark_impossible(int t) {
+  std::vector<std::pair<int, std::string>> work;
+  const int fleet = static_cast<int>(robots_.size());
+  for (int id : tasks_[t].actions) {
+    if (actions_[id].group_rep != id) continue;
+    ActionState& rep = actions_[id];
+    rep.suitability.assign(fleet, 0.0);
+    std::string reason;
+    for (int cap : rep.capability_ids) {
+      const bool anybody = std::any_of(robots_.begin(), robots_.end(), [&](const RobotRun& robot) {
+        return robot.suitability[cap] > 0;
+      });
+      if (!anybody) {
+        reason = fmt::format("no robot has capability {}", capability_names_[cap]);
+        break;
+      }
+    }
+    if (reason.empty()) {
+      bool capable = false;
+      bool ever = false;
+      bool reachable_mobile = false;
+      for (int r = 0; r < fleet; ++r) {
+        const bool has_all = std::all_of(rep.capability_ids.begin(), rep.capability_ids.end(),
+                                         [&](int cap) { return robots_[r].suitability[cap] > 0; });
+        if (!has_all) continue;
+        capable = true;
+        if (!scenario_.robots[r].is_fixed()) reachable_mobile = true;
+        if (can_ever_do(r, id)) {
+          ever = true;
+          rep.suitability[r] = robots_[r].suitability[rep.capability_ids[0]];
+        }
+      }
+      if (!capable) {
+        reason = fmt::format("no single robot can do every action of binding group {}",
+                             rep.action->binding_group);
+      } else if (!ever) {
+        reason = reachable_mobile ? "not connected on the road map to any capable robot"
+                                  : "out of reach of every capable fixed robot";
+      }
+    }
+    if (!reason.empty()) {
+      for (int member : rep.group) work.emplace_back(member, reason);
+    }
+  }
+  // Whatever depends on an impossible action, or shares its binding group, is impossible too.
+  while (!work.empty()) {
+    auto [id, reason] = std::move(work.back());
+    work.pop_back();
+    ActionState& state = actions_[id];
+    if (state.status == ActionStatus::kImpossible) continue;
+    state.status = ActionStatus::kImpossible;
+    state.reason = reason;
+    emit(EventKind::kActionUnassignable, -1, id, reason);
+    const std::string because =
+        fmt::format("depends on an action that cannot be done ({})", state.action->name);
+    for (int succ : state.successors) work.emplace_back(succ, because);
+    for (int member : actions_[state.group_rep].group) {
+      work.emplace_back(member,
+                        fmt::format("its binding group holds an action that cannot be done ({})",
+                                    state.action->name));
+    }
+  }
+}
+
+double Engine::bid_distance(int r, int action) const {
+  const Robot& robot = scenario_.robots[r];
+  const RobotRun& run = robots_[r];
+  const Location& where = actions_[action].action->location;
+  if (robot.is_fixed()) return euclidean(robot.start.point, where.point);
+  if (run.state == RobotState::kTravelling && scenario_.map.is_road_map()) {
+    return (run.arrive - now_) * robot.speed + scenario_.map.distance(run.destination, where);
+  }
+  return scenario_.map.distance(current_location(r), where);
+}
+
+int Engine::allocation_round() {
+  const auto started = std::chrono::steady_clock::now();
+  open_reps_.erase(
+      std::remove_if(open_reps_.begin(), open_reps_.end(),
+                     [&](int id) { return actions_[id].status != ActionStatus::kOpen; }),
+      open_reps_.end());
+  if (open_reps_.empty()) return 0;
+  RoundProblem problem;
+  problem.time = now_;
+  problem.epsilon = epsilon_;
+  bool emergency_offered = false;
+  for (int id : open_reps_) {
+    const Task& task = scenario_.tasks[actions_[id].task];
+    problem.actions.push_back(OfferedAction{id, task.is_emergency(), task.price_base,
+                                            static_cast<double>(static_cast<int>(task.priority))});
+    emergency_offered = emergency_offered || task.is_emergency();
+  }
+  std::vector<char> waiting;
+  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+    const RobotRun& run = robots_[r];
+    if (run.state == RobotState::kFailed) continue;
+    const int priority =
+        run.target >= 0 ? static_cast<int>(scenario_.tasks[actions_[run.target].task].priority) : 1;
+    const Candidate candidate{r, availability(run.state, priority), !run.agenda.empty()};
+    if (policy_->considers(candidate, emergency_offered)) {
+      problem.robots.push_back(candidate);
+      waiting.push_back(run.state == RobotState::kWaiting);
+    }
+  }
+  const int n = static_cast<int>(problem.robots.size());
+  const int m = static_cast<int>(problem.actions.size());
+  if (n == 0) return 0;
+  problem.suitability.setZero(n, m);
+  problem.distance.setConstant(n, m, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n; ++i) {
+    const int r = problem.robots[i].robot;
+    for (int j = 0; j < m; ++j) {
+      const int id = problem.actions[j].id;
+      // A waiting robot may serve another action and come back (METHOD.md) - one it can start
+      // on arrival. Taking one that must wait too would only park it elsewhere, holding work
+      // other robots could do.
+      if (waiting[i] && !ready(id)) continue;
+      const double c = actions_[id].suitability[r];  // 0: this robot can never do it
+      if (c <= 0) continue;
+      problem.suitability(i, j) = c;
+      problem.distance(i, j) = bid_distance(r, id);
+    }
+  }
+  const RoundAssignment answer = policy_->allocate(problem);
+  int assigned = 0;
+  for (int j = 0; j < m; ++j) {
+    const int i = answer.robot_of_action[j];
+    if (i < 0) continue;
+    assign(problem.robots[i].robot, problem.actions[j].id);
+    ++assigned;
+  }
+  RoundStatistics stats;
+  stats.time = now_;
+  stats.actions = m;
+  stats.bidders = answer.bidders;
+  stats.iterations = answer.iterations;
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  stats.total_value = answer.total_value;
+  result_.rounds.push_back(stats);
+  emit(EventKind::kAuction, -1, -1,
+       fmt::format("actions={} bidders={} iterations={} assigned={} value={:.3f}", m,
+                   answer.bidders, answer.iterations, assigned, answer.total_value));
+  if (options_.log_rounds) {
+    spdlog::debug("{} round at {:.2f}: {} actions, {} robots, {} assigned", policy_->name(), now_,
+                  m, n, assigned);
+  }
+  return assigned;
+}
+
+void Engine::assign(int r, int rep) {
+  RobotRun& robot = robots_[r];
+  const std::vector<int>& group = actions_[rep].group;
+  actions_[rep].suitability = {};  // only needed while on offer
+  for (int member : group) {
+    actions_[member].status = ActionStatus::kHeld;
+    actions_[member].robot = r;
+    emit(EventKind::kAssigned, r, member,
+         member == rep ? std::string() : fmt::format("bound to {}", actions_[rep].action->name));
+  }
+  // Won actions go first: the robot serves them, then comes back to what it held.
+  robot.agenda.insert(robot.agenda.begin(), group.begin(), group.end());
+  dirty_[r] = 1;
+}
+
+}  // namespace fleetplan::dispatcher::sim_detail

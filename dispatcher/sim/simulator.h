@@ -1,0 +1,57 @@
+// Discrete-event simulation of a scenario under an allocation policy (METHOD.md).
+//
+// Time is in simulated minutes. Events: task releases, departures, arrivals, starts,
+// completions, preemptions, resumptions. An allocation round runs after every batch of
+// simultaneous events that contains a task release or an action completion (paper fig. 1),
+// over every released action nobody holds; actions left over wait for the next round.
+//
+// Rules the simulator fixes (documented in docs/ by the lead; summarised here):
+// - Binding groups: a group is offered as its first action in topological order; only robots
+//   able to do every action of the group may take it, and the winner holds the whole group.
+// - A robot's agenda is the list of actions it holds. An action won in a round goes to the
+//   front (the robot serves it, then comes back to what it held). The robot works on: the first
+//   ready emergency action, else the first ready action, else the first emergency action, else
+//   the first action (for these two it goes there and waits). "Ready" = all predecessors
+//   finished.
+// - A waiting robot takes part in rounds (it is Available) but only for ready actions: it may
+//   serve another action and come back (METHOD.md); taking one that must wait as well would
+//   only park it elsewhere while holding work that others could do.
+// - An executing robot switches only for a ready emergency action (preemption): its normal
+//   action is paused with its remaining duration and resumed later at its location. An
+//   emergency action that must still wait for a predecessor is served after the current one.
+// - A travelling robot that gets a new target turns at once on the Euclidean plane; on a road
+//   map it first reaches the end of its current trip (distances for bidding include the rest
+//   of that trip).
+// - A fixed robot (speed 0) never moves; it does actions within `reach` of its position.
+// - If nothing is pending but released actions are still free, one more round runs (so that a
+//   quiet fleet still picks them up); the run ends when that round assigns nothing.
+// Deterministic: no randomness; ties go to the lower index.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dispatcher/model/scenario.h"
+#include "dispatcher/sim/result.h"
+
+namespace fleetplan::dispatcher {
+
+struct SimulationOptions {
+  std::string policy = "auction";  // see policy_names()
+  bool log_rounds = false;         // spdlog::debug a line per allocation round
+};
+
+// Runs the scenario under the policy; deterministic for a scenario (and its seed).
+// Throws std::invalid_argument for an unknown policy name.
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options);
+
+// The metrics of result.h from a run's segments and outcomes (simulate() fills them already).
+Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result);
+
+// Invariant violations (empty = none): no action held by two robots, no robot doing two
+// actions at once, dependencies respected, binding groups on one robot, every action of every
+// released task done or reported with a reason, a done action executed for exactly its
+// duration, events in time order.
+std::vector<std::string> check_invariants(const Scenario& scenario, const SimulationResult& result);
+
+}  // namespace fleetplan::dispatcher
