@@ -1,0 +1,27 @@
+// Helpers the table and the JSON report share when several policies ran on one scenario.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dispatcher/sim/result.h"
+
+namespace fleetplan::dispatcher {
+
+// The run of `policy`, or nullptr.
+const SimulationResult* find_policy(const std::vector<SimulationResult>& results,
+                                    const std::string& policy);
+
+// (value - reference) / reference in percent; nullopt when the reference is 0 (no change is
+// measurable against nothing).
+std::optional<double> percent_change(double reference, double value);
+
+// The paper's headline: the auction's total waiting time against greedy's, in percent
+// (the paper reports -80% on experiment 2). nullopt unless both ran and greedy waited.
+std::optional<double> wait_change_auction_vs_greedy(const std::vector<SimulationResult>& results);
+
+// Whether any task of the run is an emergency (emergency_response means nothing otherwise).
+bool has_emergency_tasks(const SimulationResult& result);
+
+}  // namespace fleetplan::dispatcher
