@@ -1,0 +1,74 @@
+#include "planner/ground/grounder.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <optional>
+
+#include "planner/ground/h2_pruning.h"
+#include "planner/ground/instantiate.h"
+#include "planner/ground/join.h"
+#include "planner/ground/relaxed_exploration.h"
+#include "planner/ground/relevance.h"
+#include "planner/normalize/normalize.h"
+
+namespace fleetplan::planner {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+}  // namespace
+
+GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundOptions& options) {
+  GroundStatistics local;
+  GroundStatistics& s = stats ? *stats : local;
+  s = GroundStatistics{};
+
+  // Tasks built in memory may not have their type index yet; grounding needs it.
+  std::optional<LiftedTask> indexed;
+  if (task.objects_of_type.size() != task.types.size()) {
+    indexed = task;
+    indexed->index_objects_by_type();
+  }
+  const LiftedTask& lifted = indexed ? *indexed : task;
+
+  const auto t0 = Clock::now();
+  NormalizeOptions normalize_options;
+  normalize_options.max_clauses = options.max_clauses;
+  const NormalizedTask normalized = normalize(lifted, normalize_options);
+  s.normalize_seconds = seconds_since(t0);
+
+  const auto t1 = Clock::now();
+  TypeDomains domains(lifted);
+  ExplorationResult explored = explore(lifted, normalized, domains);
+  s.datalog_rules = explored.num_rules;
+  s.queue_pushes = explored.queue_pushes;
+  GroundTask result = instantiate(lifted, normalized, explored, domains, options, s);
+  if (options.h2_pruning) s.operators_dropped_h2 = remove_h2_unreachable(result).operators_removed;
+  if (options.remove_irrelevant) {
+    const RelevanceStatistics r = remove_irrelevant(
+        result, options.polarity_relevance ? Relevance::kPolarity : Relevance::kCausal);
+    s.operators_dropped_irrelevant = r.operators_removed;
+    s.axioms_dropped_irrelevant = r.axioms_removed;
+  }
+  compact(result);
+  s.ground_seconds = seconds_since(t1);
+
+  for (const auto& w : s.warnings) spdlog::warn("{}", w.format());
+  if (!s.goal_relaxed_reachable) {
+    spdlog::info("the goal is not reachable even when deletes are ignored: the task is unsolvable");
+  }
+  spdlog::debug(
+      "grounded {}/{}: {} rules, {} reachable atoms, {} action instances -> {} operators "
+      "({} contradictory, {} no-op, {} duplicate, {} irrelevant dropped), {} facts, {} axioms; "
+      "normalise {:.3f} s, ground {:.3f} s",
+      lifted.domain_name, lifted.problem_name, s.datalog_rules, s.reachable_atoms,
+      s.reachable_actions, result.num_operators(), s.operators_dropped_contradictory,
+      s.operators_dropped_noop, s.operators_dropped_duplicate, s.operators_dropped_irrelevant,
+      result.num_facts(), result.axioms.size(), s.normalize_seconds, s.ground_seconds);
+  return result;
+}
+
+}  // namespace fleetplan::planner

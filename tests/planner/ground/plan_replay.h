@@ -1,0 +1,135 @@
+// Replays a plan (operator names, IPC format) on a GroundTask, evaluating axioms layer by
+// layer: an independent check that grounding kept what plans need, with the right effects.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/ground_task.h"
+
+namespace fleetplan::planner::testing {
+
+inline std::vector<std::string> read_plan(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> steps;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto open = line.find('(');
+    if (open == std::string::npos || line.find(';') < open) continue;
+    std::string step = line.substr(open, line.rfind(')') - open + 1);
+    for (auto& c : step) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    // Normalise white space to single blanks.
+    std::istringstream words(step);
+    std::string w, out;
+    while (words >> w) out += (out.empty() || w == ")" ? "" : " ") + w;
+    steps.push_back(out);
+  }
+  return steps;
+}
+
+struct ReplayResult {
+  bool ok = false;
+  std::string error;
+  long cost = 0;
+  int skipped = 0;
+};
+
+class PlanReplayer {
+ public:
+  explicit PlanReplayer(const GroundTask& task) : task_(task) {
+    for (OperatorId o = 0; o < task.num_operators(); ++o) {
+      by_name_.emplace(task.operators[o].name, o);
+    }
+  }
+
+  // skip_missing: steps naming no operator of the task are skipped (the task was pruned).
+  ReplayResult run(const std::vector<std::string>& plan, bool skip_missing) {
+    ReplayResult r;
+    state_.assign(task_.num_facts(), false);
+    for (FactId f : task_.initial_state) state_[f] = true;
+    evaluate_axioms();
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      auto [first, last] = by_name_.equal_range(plan[i]);
+      if (first == last) {
+        if (skip_missing) {
+          ++r.skipped;
+          continue;
+        }
+        r.error = "step " + std::to_string(i + 1) + " " + plan[i] + ": no such operator";
+        return r;
+      }
+      const GroundOperator* applicable = nullptr;
+      for (auto it = first; it != last && !applicable; ++it) {
+        if (holds(task_.operators[it->second].precondition)) {
+          applicable = &task_.operators[it->second];
+        }
+      }
+      if (!applicable) {
+        r.error = "step " + std::to_string(i + 1) + " " + plan[i] + ": not applicable";
+        return r;
+      }
+      apply(*applicable);
+      r.cost += applicable->cost;
+    }
+    if (!holds(task_.goal)) {
+      r.error = "the goal does not hold at the end";
+      return r;
+    }
+    r.ok = true;
+    return r;
+  }
+
+ private:
+  bool holds(const Condition& c) const {
+    for (FactId f : c.pos) {
+      if (!state_[f]) return false;
+    }
+    for (FactId f : c.neg) {
+      if (state_[f]) return false;
+    }
+    return true;
+  }
+
+  void apply(const GroundOperator& op) {
+    std::vector<FactId> adds, dels;
+    for (const auto& e : op.effects) {
+      if (holds(e.condition)) (e.is_add ? adds : dels).push_back(e.fact);
+    }
+    for (FactId f : dels) state_[f] = false;
+    for (FactId f : adds) state_[f] = true;  // add wins
+    evaluate_axioms();
+  }
+
+  void evaluate_axioms() {
+    for (FactId f = 0; f < task_.num_facts(); ++f) {
+      if (task_.facts[f].is_derived) state_[f] = false;
+    }
+    std::size_t begin = 0;
+    while (begin < task_.axioms.size()) {
+      std::size_t end = begin;
+      while (end < task_.axioms.size() && task_.axioms[end].layer == task_.axioms[begin].layer) {
+        ++end;
+      }
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t a = begin; a < end; ++a) {
+          const GroundAxiom& ax = task_.axioms[a];
+          if (!state_[ax.head] && holds(ax.body)) {
+            state_[ax.head] = true;
+            changed = true;
+          }
+        }
+      }
+      begin = end;
+    }
+  }
+
+  const GroundTask& task_;
+  std::unordered_multimap<std::string, OperatorId> by_name_;
+  std::vector<bool> state_;
+};
+
+}  // namespace fleetplan::planner::testing
