@@ -1,0 +1,144 @@
+#include "planner/temporal/temporal_search.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "planner/temporal/stn.h"
+#include "planner/temporal/temporal_validator.h"
+#include "test_util.h"
+
+namespace fleetplan::planner::temporal {
+namespace {
+
+TEST(SimpleTemporalNetwork, EarliestTimesAndInconsistency) {
+  SimpleTemporalNetwork stn;
+  const int a = stn.add_node(), b = stn.add_node();
+  stn.add_min_gap(0, a, 0);
+  stn.add_bounds(a, b, 5, 5);
+  ASSERT_TRUE(stn.propagate());
+  EXPECT_DOUBLE_EQ(stn.earliest(b), 5);
+  // A deadline: b at most 4 after the origin.
+  SimpleTemporalNetwork late = stn;
+  late.add_min_gap(b, 0, -4);
+  EXPECT_FALSE(late.propagate());
+  // c between a and b, 1 after a, 1 before b: fine; 3 before b: a must move.
+  const int c = stn.add_node();
+  stn.add_min_gap(a, c, 1);
+  stn.add_min_gap(c, b, 1);
+  ASSERT_TRUE(stn.propagate());
+  EXPECT_DOUBLE_EQ(stn.earliest(c), 1);
+  stn.add_min_gap(c, 0, -0.5);  // c no later than 0.5: impossible
+  EXPECT_FALSE(stn.propagate());
+}
+
+struct Golden {
+  const char* label;
+  const char* domain;
+  const char* problem;
+  // OPTIC's makespan (optic.tsv) where we match it, else the stated bound (OPTIC's x 1.2 / 1.3).
+  double max_makespan;
+};
+
+class RosplanGolden : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(RosplanGolden, SolvesAndValidates) {
+  const std::string dir = std::string(FLEETPLAN_SHARED_DIR) + "/benchmarks-temporal/rosplan/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared benchmarks at " << dir;
+  const Golden g = GetParam();
+  const LiftedTemporalTask lifted = load_temporal_task(dir + g.domain, dir + g.problem);
+  const TemporalPlan plan = solve_temporal(ground_temporal(lifted));
+  // Validate on an independent grounding without relevance pruning.
+  const GroundTemporalTask full = ground_temporal(lifted, {.remove_irrelevant = false});
+  const TemporalValidationReport report =
+      validate_temporal_plan(full, read_temporal_plan(format_temporal_plan(plan), "plan"));
+  EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
+  EXPECT_LE(plan.makespan(), g.max_makespan + 1e-6) << format_temporal_plan(plan);
+  EXPECT_FALSE(plan.steps.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, RosplanGolden,
+    ::testing::Values(
+        Golden{"turtlebot", "turtlebot/domain.pddl", "turtlebot/initial_state_problem.pddl",
+               11.007},
+        Golden{"demos", "demos/domain_turtlebot.pddl", "demos/problem_turtlebot.pddl", 370.006},
+        Golden{"iros_w5_m4_g2", "iros/domain_robot_delivery.pddl", "iros/problem_w5_m4_g2.pddl",
+               67.001 * 1.2},
+        Golden{"iros_w6_m4_g3_deadlines", "iros/domain_robot_delivery.pddl",
+               "iros/problem_w6_m4_g3_deadlines.pddl", 140.002 * 1.3},
+        Golden{"test_domain", "test_domain/domain.pddl", "test_domain/test_problem.pddl", 0.001},
+        Golden{"amazon", "amazon/domain.pddl", "amazon/problem.pddl", 0.006}),
+    [](const ::testing::TestParamInfo<Golden>& param) { return std::string(param.param.label); });
+
+TEST(TemporalSearch, UnsolvableAndSyntaxError) {
+  const std::string dir = std::string(FLEETPLAN_SHARED_DIR) + "/benchmarks-temporal/rosplan/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared benchmarks at " << dir;
+  EXPECT_THROW(
+      solve_temporal(ground_temporal(load_temporal_task(
+          dir + "test_domain/domain.pddl", dir + "test_domain/test_problem_no_solution.pddl"))),
+      Unsolvable);
+  EXPECT_THROW(load_temporal_task(dir + "test_domain/domain.pddl",
+                                  dir + "test_domain/test_problem_invalid_syntax.pddl"),
+               SyntaxError);
+}
+
+TEST(TemporalSearch, TimedWindowAndDurationInequality) {
+  const GroundTemporalTask task =
+      ground_temporal(testing::lifted_from_text(testing::kTinyDomain, testing::kTinyProblem));
+  const TemporalPlan plan = solve_temporal(task);
+  const auto report = validate_temporal_plan(task, plan);
+  EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
+  // (work) must end inside the window (10, 20) where (open) holds.
+  EXPECT_GE(plan.makespan(), 10);
+  EXPECT_LE(plan.makespan(), 20);
+}
+
+// Required concurrency (IPC 2011 match-cellar in small): a fuse is mended only while a match
+// burns, and one match must serve both fuses since there is only one.
+TEST(TemporalSearch, RequiredConcurrency) {
+  const char* domain = R"(
+(define (domain cellar) (:requirements :typing :durative-actions)
+  (:types match fuse)
+  (:predicates (handfree) (unused ?m - match) (mended ?f - fuse) (light ?m - match))
+  (:durative-action light_match :parameters (?m - match)
+    :duration (= ?duration 5)
+    :condition (at start (unused ?m))
+    :effect (and (at start (not (unused ?m))) (at start (light ?m)) (at end (not (light ?m)))))
+  (:durative-action mend_fuse :parameters (?f - fuse ?m - match)
+    :duration (= ?duration 2)
+    :condition (and (at start (handfree)) (over all (light ?m)))
+    :effect (and (at start (not (handfree))) (at end (mended ?f)) (at end (handfree)))))
+)";
+  const char* problem = R"(
+(define (problem cellar-1) (:domain cellar)
+  (:objects m1 - match f1 f2 - fuse)
+  (:init (handfree) (unused m1))
+  (:goal (and (mended f1) (mended f2))))
+)";
+  const GroundTemporalTask task = ground_temporal(testing::lifted_from_text(domain, problem));
+  const TemporalPlan plan = solve_temporal(task);
+  const auto report = validate_temporal_plan(task, plan);
+  EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
+  ASSERT_EQ(plan.steps.size(), 3u) << format_temporal_plan(plan);
+  EXPECT_NEAR(plan.makespan(), 5.0, 1e-6);
+}
+
+TEST(TemporalSearch, ExpansionLimit) {
+  const GroundTemporalTask task = ground_temporal(load_temporal_task(
+      testing::repo_file("domains/rosplan-turtlebot/domain.pddl"),
+      testing::repo_file("problems/rosplan-turtlebot/initial_state_problem.pddl")));
+  TemporalSearchOptions options;
+  options.max_expansions = 3;
+  EXPECT_THROW(solve_temporal(task, options), LimitReached);
+  // Without the improvement phase the first plan is kept as found, still valid.
+  options.max_expansions = 100000;
+  options.improvement_expansions = 0;
+  TemporalSearchStatistics stats;
+  const TemporalPlan plan = solve_temporal(task, options, &stats);
+  EXPECT_EQ(stats.improvements, 0);
+  EXPECT_TRUE(validate_temporal_plan(task, plan).valid);
+}
+
+}  // namespace
+}  // namespace fleetplan::planner::temporal
