@@ -1,0 +1,7 @@
+# bench_plan: the planning benchmark runner (README.md beside this file).
+add_executable(bench_plan
+  bench_plan.cc
+  results.cc
+)
+target_link_libraries(bench_plan PRIVATE Boost::program_options spdlog::spdlog fleetplan_warnings)
+target_include_directories(bench_plan PRIVATE ${PROJECT_SOURCE_DIR})

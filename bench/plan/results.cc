@@ -1,0 +1,139 @@
+#include "bench/plan/results.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fleetplan::bench {
+namespace {
+
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string f;
+  while (std::getline(in, f, '\t')) fields.push_back(f);
+  return fields;
+}
+
+double to_double(const std::string& s) {
+  try {
+    return s.empty() || s == "-" ? -1 : std::stod(s);
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+long long to_int(const std::string& s) {
+  return static_cast<long long>(to_double(s));
+}
+
+std::string num(double v, int precision) {
+  return v < 0 ? "-" : fmt::format("{:.{}f}", v, precision);
+}
+std::string num(long long v) {
+  return v < 0 ? "-" : std::to_string(v);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+}  // namespace
+
+std::vector<SuiteEntry> read_suite(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read suite file " + path);
+  std::vector<SuiteEntry> suite;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    const auto f = split_tabs(line);
+    if (f.size() >= 3) suite.push_back({f[0], f[1], f[2]});
+  }
+  return suite;
+}
+
+std::vector<ResultRow> read_results(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read results file " + path);
+  std::vector<ResultRow> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const auto f = split_tabs(line);
+    if (f.size() < 13) continue;
+    rows.push_back({f[0], f[1], f[2], f[3], to_double(f[4]), to_double(f[5]), to_double(f[6]),
+                    to_int(f[7]), to_int(f[8]), to_int(f[9]), to_int(f[10]), to_int(f[11]),
+                    to_int(f[12])});
+  }
+  return rows;
+}
+
+void write_header(std::ostream& out) {
+  out << "domain\tproblem\tplanner\tstatus\twall_s\ttranslate_s\tsearch_s\tlength\tcost\t"
+         "ground_ops\tground_facts\tground_axioms\texpanded\n";
+}
+
+void write_row(std::ostream& out, const ResultRow& r) {
+  out << r.domain << '\t' << r.problem << '\t' << r.planner << '\t' << r.status << '\t'
+      << num(r.wall_s, 2) << '\t' << num(r.translate_s, 3) << '\t' << num(r.search_s, 6) << '\t'
+      << num(r.length) << '\t' << num(r.cost) << '\t' << num(r.ground_ops) << '\t'
+      << num(r.ground_facts) << '\t' << num(r.ground_axioms) << '\t' << num(r.expanded) << '\n';
+}
+
+void print_comparison(std::ostream& out, const std::vector<ResultRow>& ours,
+                      const std::vector<ResultRow>& baseline) {
+  std::map<std::pair<std::string, std::string>, const ResultRow*> base;
+  for (const ResultRow& r : baseline) base[{r.domain, r.problem}] = &r;
+  struct Domain {
+    int instances = 0, ours = 0, theirs = 0, both = 0;
+    std::vector<double> time_ratio, cost_ratio;
+  };
+  std::map<std::string, Domain> domains;
+  Domain total;
+  double fast_ours = 0, fast_theirs = 0;
+  int fast_count = 0, fast_solved = 0;
+  for (const ResultRow& r : ours) {
+    const auto it = base.find({r.domain, r.problem});
+    const ResultRow* b = it == base.end() ? nullptr : it->second;
+    const bool we = r.status == "solved", they = b != nullptr && b->status == "solved";
+    for (Domain* d : {&domains[r.domain], &total}) {
+      ++d->instances;
+      d->ours += we;
+      d->theirs += they;
+      if (!(we && they)) continue;
+      ++d->both;
+      if (b->wall_s > 0) d->time_ratio.push_back(r.wall_s / b->wall_s);
+      if (b->cost > 0) d->cost_ratio.push_back(static_cast<double>(r.cost) / b->cost);
+    }
+    if (they && b->wall_s < 1.0) {
+      ++fast_count;
+      fast_theirs += b->wall_s;
+      fast_ours += we ? r.wall_s : 0;
+      fast_solved += we;
+    }
+  }
+  out << fmt::format("\n{:<28} {:>5} {:>6} {:>6} {:>5} {:>11} {:>11}\n", "domain", "inst", "ours",
+                     "base", "both", "time ratio", "cost ratio");
+  const auto line = [&](const std::string& name, const Domain& d) {
+    out << fmt::format("{:<28} {:>5} {:>6} {:>6} {:>5} {:>11} {:>11}{}\n", name, d.instances,
+                       d.ours, d.theirs, d.both, num(median(d.time_ratio), 3),
+                       num(median(d.cost_ratio), 3), d.ours < d.theirs ? "  < baseline" : "");
+  };
+  for (const auto& [name, d] : domains) line(name, d);
+  line("TOTAL", total);
+  out << fmt::format(
+      "\nInstances the baseline solved in under 1 s: {} (we solved {}); total wall "
+      "time ours {:.2f} s, baseline {:.2f} s\n",
+      fast_count, fast_solved, fast_ours, fast_theirs);
+  out << "(time and cost ratios: medians of ours / baseline over instances both solved)\n";
+}
+
+}  // namespace fleetplan::bench

@@ -1,0 +1,44 @@
+// The landmark-count heuristic of LAMA (Richter & Westphal 2010), path-dependent.
+//
+// Each state remembers which landmarks the path to it has reached ("past"): the initial state's
+// true landmarks, then past(child) = past(parent) + landmarks true in child; a state reached by
+// several paths keeps the intersection. The estimate sums the cost of every landmark still to
+// reach plus every reached one that is needed again: false now and either a goal or a
+// greedy-necessary parent of a landmark still to reach.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/heuristics/heuristic.h"
+#include "planner/heuristics/landmark_graph.h"
+
+namespace fleetplan::planner {
+
+class LandmarkCountHeuristic : public Heuristic {
+ public:
+  LandmarkCountHeuristic(const GroundTask& task, CostType cost_type);
+  int compute(const StateView& state, int state_id, std::vector<OperatorId>* preferred) override;
+  std::string name() const override { return "lmcount"; }
+  void notify_initial_state(const StateView& state, int state_id) override;
+  void notify_transition(int parent_id, OperatorId op, const StateView& child,
+                         int child_id) override;
+
+  const LandmarkGraph& graph() const { return graph_; }
+
+ private:
+  StateWord* past(int state_id);
+  bool has_past(int state_id) const {
+    return state_id < static_cast<int>(has_past_.size()) && has_past_[state_id];
+  }
+
+  const GroundTask* task_;
+  LandmarkGraph graph_;
+  int words_ = 0;
+  std::vector<StateWord> past_;  // words_ per state id
+  std::vector<char> has_past_;
+  std::vector<StateWord> scratch_;
+};
+
+}  // namespace fleetplan::planner

@@ -1,0 +1,206 @@
+#include "planner/heuristics/landmark_graph.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <deque>
+#include <iterator>
+
+#include "planner/heuristics/relaxed_task.h"
+
+namespace fleetplan::planner {
+namespace {
+
+using Label = std::vector<PropId>;  // sorted
+
+Label intersect(const Label& a, const Label& b) {
+  Label out;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+Label unite(const Label& a, const Label& b) {
+  Label out;
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+// Zhu & Givan label propagation to a fixpoint. reached[p] false: unreachable in the relaxation.
+void propagate_labels(const RelaxedTask& relaxed, const std::vector<PropId>& init,
+                      std::vector<Label>& label, std::vector<char>& reached) {
+  const auto& ops = relaxed.ops();
+  label.assign(relaxed.num_props(), {});
+  reached.assign(relaxed.num_props(), 0);
+  std::vector<char> queued(ops.size(), 0);
+  std::deque<int> queue;
+  const auto enqueue = [&](int o) {
+    if (!queued[o]) {
+      queued[o] = 1;
+      queue.push_back(o);
+    }
+  };
+  for (FactId f : init) {
+    reached[f] = 1;
+    label[f] = {f};
+  }
+  for (FactId f : init) {
+    for (const int* c = relaxed.consumers_begin(f); c != relaxed.consumers_end(f); ++c) enqueue(*c);
+  }
+  for (int o : relaxed.unconditioned_ops()) enqueue(o);
+  while (!queue.empty()) {
+    const int o = queue.front();
+    queue.pop_front();
+    queued[o] = 0;
+    const RelaxedOperator& op = ops[o];
+    Label op_label;
+    bool applicable = true;
+    for (const PropId* q = relaxed.pre_begin(op); q != relaxed.pre_end(op); ++q) {
+      if (!reached[*q]) {
+        applicable = false;
+        break;
+      }
+      op_label = unite(op_label, label[*q]);
+    }
+    if (!applicable) continue;
+    for (const PropId* e = relaxed.eff_begin(op); e != relaxed.eff_end(op); ++e) {
+      Label updated;
+      if (!reached[*e]) {
+        updated = op_label;
+      } else {
+        updated = intersect(label[*e], op_label);
+      }
+      const auto pos = std::lower_bound(updated.begin(), updated.end(), *e);
+      if (pos == updated.end() || *pos != *e) updated.insert(pos, *e);
+      if (reached[*e] && updated == label[*e]) continue;
+      reached[*e] = 1;
+      label[*e] = std::move(updated);
+      for (const int* c = relaxed.consumers_begin(*e); c != relaxed.consumers_end(*e); ++c) {
+        enqueue(*c);
+      }
+    }
+  }
+}
+
+// Relaxed operators applicable before `excluded` is reached (relaxed reachability without it).
+std::vector<char> reachable_without(const RelaxedTask& relaxed, const std::vector<PropId>& init,
+                                    PropId excluded) {
+  const auto& ops = relaxed.ops();
+  std::vector<char> prop_reached(relaxed.num_props(), 0), op_fired(ops.size(), 0);
+  std::vector<int> unsatisfied(ops.size());
+  for (std::size_t i = 0; i < ops.size(); ++i) unsatisfied[i] = ops[i].num_pre();
+  std::vector<PropId> stack;
+  const auto fire = [&](int o) {
+    op_fired[o] = 1;
+    for (const PropId* e = relaxed.eff_begin(ops[o]); e != relaxed.eff_end(ops[o]); ++e) {
+      if (*e != excluded && !prop_reached[*e]) {
+        prop_reached[*e] = 1;
+        stack.push_back(*e);
+      }
+    }
+  };
+  for (FactId f : init) {
+    if (f != excluded && !prop_reached[f]) {
+      prop_reached[f] = 1;
+      stack.push_back(f);
+    }
+  }
+  for (int o : relaxed.unconditioned_ops()) fire(o);
+  while (!stack.empty()) {
+    const PropId p = stack.back();
+    stack.pop_back();
+    for (const int* c = relaxed.consumers_begin(p); c != relaxed.consumers_end(p); ++c) {
+      if (--unsatisfied[*c] == 0) fire(*c);
+    }
+  }
+  return op_fired;
+}
+
+}  // namespace
+
+LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions& options)
+    : landmark_of_fact_(task.num_facts(), -1) {
+  const RelaxedTask relaxed(task, options.cost_type);
+  std::vector<Label> label;
+  std::vector<char> reached;
+  const std::vector<PropId> init = relaxed.initial_props();
+  propagate_labels(relaxed, init, label, reached);
+  for (PropId g : relaxed.goal()) goal_reachable_ = goal_reachable_ && reached[g];
+  if (!goal_reachable_) return;
+
+  std::vector<char> in_init(task.num_facts(), 0);
+  for (PropId p : init) {
+    if (p < task.num_facts()) in_init[p] = 1;
+  }
+  // Landmarks: the goals' labels, restricted to real, non-derived facts.
+  Label all;
+  for (PropId g : relaxed.goal()) all = unite(all, label[g]);
+  for (PropId p : all) {
+    if (p >= task.num_facts() || task.facts[p].is_derived) continue;
+    landmark_of_fact_[p] = static_cast<int>(landmarks_.size());
+    Landmark lm;
+    lm.fact = p;
+    lm.true_in_initial_state = in_init[p] != 0;
+    landmarks_.push_back(std::move(lm));
+  }
+  for (FactId g : task.goal.pos) {
+    if (landmark_of_fact_[g] >= 0) landmarks_[landmark_of_fact_[g]].is_goal = true;
+  }
+
+  const long long work = static_cast<long long>(landmarks_.size()) *
+                         static_cast<long long>(relaxed.ops().size() + relaxed.num_props());
+  const bool exact_first_achievers = work <= options.max_first_achiever_work;
+  for (int i = 0; i < size(); ++i) {
+    Landmark& lm = landmarks_[i];
+    for (PropId q : label[lm.fact]) {
+      const int parent = q < task.num_facts() ? landmark_of_fact_[q] : -1;
+      if (parent >= 0 && parent != i) lm.natural_parents.push_back(parent);
+    }
+    std::vector<char> before;
+    if (exact_first_achievers && !lm.true_in_initial_state) {
+      before = reachable_without(relaxed, init, lm.fact);
+    }
+    std::vector<PropId> shared_pre;
+    bool first = true;
+    lm.min_cost = lm.true_in_initial_state ? 0 : kDeadEnd;
+    for (int r : relaxed.achievers(lm.fact)) {
+      const RelaxedOperator& op = relaxed.ops()[r];
+      if (op.op < 0) continue;
+      lm.achievers.push_back(op.op);
+      if (!before.empty() && !before[r]) continue;
+      lm.first_achievers.push_back(op.op);
+      // For a conditional effect, the operator's precondition is what is necessary.
+      const Condition& pre = task.operators[op.op].precondition;
+      Label pre_label(pre.pos.begin(), pre.pos.end());
+      if (op.is_conditional) {
+        for (const PropId* q = relaxed.pre_begin(op); q != relaxed.pre_end(op); ++q) {
+          if (*q < task.num_facts()) pre_label.push_back(*q);
+        }
+        std::sort(pre_label.begin(), pre_label.end());
+        pre_label.erase(std::unique(pre_label.begin(), pre_label.end()), pre_label.end());
+      }
+      shared_pre = first ? pre_label : intersect(shared_pre, pre_label);
+      first = false;
+      if (!lm.true_in_initial_state) {
+        lm.min_cost =
+            std::min(lm.min_cost, adjusted_cost(task, task.operators[op.op], options.cost_type));
+      }
+    }
+    std::sort(lm.achievers.begin(), lm.achievers.end());
+    lm.achievers.erase(std::unique(lm.achievers.begin(), lm.achievers.end()), lm.achievers.end());
+    if (lm.true_in_initial_state) continue;
+    for (PropId q : shared_pre) {
+      const int parent = landmark_of_fact_[q];
+      if (parent >= 0 && parent != i) lm.greedy_necessary_parents.push_back(parent);
+    }
+  }
+  for (int i = 0; i < size(); ++i) {
+    num_orderings_ += static_cast<int>(landmarks_[i].natural_parents.size());
+    for (int parent : landmarks_[i].greedy_necessary_parents) {
+      landmarks_[parent].greedy_necessary_children.push_back(i);
+    }
+  }
+  spdlog::debug("landmarks: {} fact landmarks, {} natural orderings{}", size(), num_orderings_,
+                exact_first_achievers ? "" : " (approximate first achievers)");
+}
+
+}  // namespace fleetplan::planner

@@ -1,0 +1,58 @@
+// Fact landmarks and their orderings, for the landmark-count heuristic (as in LAMA).
+//
+// Landmarks are the h^m (m=1) landmarks of Keyder, Richter & Helmert (2010), computed by
+// Zhu & Givan's label propagation over the delete relaxation from the initial state: the label
+// of a proposition is the set of propositions that every relaxed path to it must reach; the
+// landmarks are the union of the goals' labels. This finds the fact landmarks RHW's
+// back-chaining finds (and some more), without disjunctive landmarks.
+// Orderings: q -> p is natural when q is in p's label; greedy-necessary when q is in the
+// precondition of every first achiever of p (an achiever applicable in the relaxation before p
+// is reached). Greedy-necessary orderings tell which reached landmarks are needed again.
+#pragma once
+
+#include <vector>
+
+#include "planner/ground_task.h"
+#include "planner/heuristics/heuristic.h"
+
+namespace fleetplan::planner {
+
+struct Landmark {
+  FactId fact = 0;
+  bool is_goal = false;
+  bool true_in_initial_state = false;
+  std::vector<OperatorId> achievers;        // ground operators with an add effect on fact
+  std::vector<OperatorId> first_achievers;  // those applicable before fact is reached
+  std::vector<int> natural_parents;         // landmark indices
+  std::vector<int> greedy_necessary_parents;
+  std::vector<int> greedy_necessary_children;
+  int min_cost = 0;  // cheapest achiever under the graph's CostType (0 if true initially)
+};
+
+struct LandmarkGraphOptions {
+  CostType cost_type = CostType::kOne;
+  // First achievers need one relaxed exploration per landmark; above this many
+  // landmarks x relaxed-task size, every achiever counts as a first achiever.
+  long long max_first_achiever_work = 200'000'000;
+};
+
+class LandmarkGraph {
+ public:
+  LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions& options = {});
+
+  const std::vector<Landmark>& landmarks() const { return landmarks_; }
+  int size() const { return static_cast<int>(landmarks_.size()); }
+  // Landmark index of a fact, -1 if the fact is no landmark.
+  int find(FactId fact) const { return landmark_of_fact_[fact]; }
+  // False when some goal is unreachable even in the delete relaxation.
+  bool goal_reachable() const { return goal_reachable_; }
+  int num_orderings() const { return num_orderings_; }
+
+ private:
+  std::vector<Landmark> landmarks_;
+  std::vector<int> landmark_of_fact_;
+  bool goal_reachable_ = true;
+  int num_orderings_ = 0;
+};
+
+}  // namespace fleetplan::planner

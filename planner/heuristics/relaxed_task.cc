@@ -1,0 +1,220 @@
+#include "planner/heuristics/relaxed_task.h"
+
+#include <algorithm>
+
+namespace fleetplan::planner {
+
+namespace {
+constexpr std::size_t kMaxNegatedConjuncts = 64;
+}
+
+void RelaxedTask::build_negated_axioms(const GroundTask& task) {
+  negation_.assign(task.num_facts(), -1);
+  std::vector<std::vector<const GroundAxiom*>> axioms_of(task.num_facts());
+  for (const GroundAxiom& ax : task.axioms) axioms_of[ax.head].push_back(&ax);
+  std::vector<FactId> queue;
+  std::vector<char> requested(task.num_facts(), 0);
+  const auto request = [&](FactId f) {
+    if (task.facts[f].is_derived && !requested[f]) {
+      requested[f] = 1;
+      queue.push_back(f);
+    }
+  };
+  for (const GroundOperator& op : task.operators) {
+    for (FactId f : op.precondition.neg) request(f);
+    for (const GroundEffect& e : op.effects) {
+      for (FactId f : e.condition.neg) request(f);
+    }
+  }
+  for (const GroundAxiom& ax : task.axioms) {
+    for (FactId f : ax.body.neg) request(f);
+  }
+  for (FactId f : task.goal.neg) request(f);
+
+  // DNF per requested d, with literals encoded as: fact f (>= 0) or "not d'" as -(d'+1).
+  std::vector<std::vector<std::vector<int>>> dnf_of(task.num_facts());
+  for (std::size_t qi = 0; qi < queue.size(); ++qi) {
+    const FactId d = queue[qi];
+    std::vector<std::vector<int>> dnf{{}};
+    bool gave_up = false;
+    for (const GroundAxiom* ax : axioms_of[d]) {
+      bool trivially_true = false;
+      std::vector<int> clause;
+      for (FactId f : ax->body.pos) {
+        if (!task.facts[f].is_derived) {
+          trivially_true = true;  // not f is relaxed to true
+          break;
+        }
+        clause.push_back(-(f + 1));
+      }
+      if (trivially_true) continue;
+      for (FactId f : ax->body.neg) clause.push_back(f);
+      if (clause.empty()) {  // d always holds: "not d" is unreachable
+        dnf.clear();
+        break;
+      }
+      std::vector<std::vector<int>> next;
+      for (const auto& conj : dnf) {
+        for (int lit : clause) {
+          std::vector<int> c = conj;
+          if (std::find(c.begin(), c.end(), lit) == c.end()) c.push_back(lit);
+          std::sort(c.begin(), c.end());
+          next.push_back(std::move(c));
+        }
+      }
+      std::sort(next.begin(), next.end());
+      next.erase(std::unique(next.begin(), next.end()), next.end());
+      if (next.size() > kMaxNegatedConjuncts) {
+        gave_up = true;
+        break;
+      }
+      dnf = std::move(next);
+    }
+    if (gave_up) continue;  // relaxed to true: negation_[d] stays -1
+    bool always = false;
+    for (const auto& conj : dnf) always = always || conj.empty();
+    if (always) continue;
+    negation_[d] = num_props_++;
+    negated_derived_.emplace_back(d, negation_[d]);
+    for (const auto& conj : dnf) {
+      for (int lit : conj) {
+        if (lit < 0) request(-lit - 1);
+      }
+    }
+    dnf_of[d] = std::move(dnf);
+  }
+  // Emit the negated axioms now that every "not d" proposition has its id. A literal "not d'"
+  // whose d' was relaxed to true is dropped from the conjunct.
+  for (const auto& [d, neg] : negated_derived_) {
+    for (const auto& conj : dnf_of[d]) {
+      std::vector<PropId> pre;
+      for (int lit : conj) {
+        if (lit >= 0) {
+          pre.push_back(lit);
+        } else if (negation_[-lit - 1] >= 0) {
+          pre.push_back(negation_[-lit - 1]);
+        }
+      }
+      negated_bodies_.push_back(std::move(pre));
+      negated_heads_.push_back(neg);
+    }
+  }
+}
+
+std::vector<PropId> RelaxedTask::relaxed_condition(const Condition& c) const {
+  std::vector<PropId> pre = c.pos;
+  for (FactId f : c.neg) {
+    if (negation_[f] >= 0) pre.push_back(negation_[f]);
+  }
+  return pre;
+}
+
+void RelaxedTask::state_props(const StateView& state, std::vector<PropId>& out) const {
+  out.clear();
+  for (FactId f = 0; f < num_facts_; ++f) {
+    if (state.test(f)) out.push_back(f);
+  }
+  for (const auto& [d, neg] : negated_derived_) {
+    if (!state.test(d)) out.push_back(neg);
+  }
+}
+
+std::vector<PropId> RelaxedTask::initial_props() const {
+  const GroundTask& task = *task_;
+  std::vector<StateWord> bits(std::max(1, words_for_facts(num_facts_)), 0);
+  for (FactId f : task.initial_state) set_bit(bits, f);
+  // Derived facts, layer by layer to a fixpoint (once per task: no need to be clever).
+  for (int layer = 0; layer < task.num_axiom_layers; ++layer) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const GroundAxiom& ax : task.axioms) {
+        if (ax.layer != layer || StateView(bits).test(ax.head)) continue;
+        if (StateView(bits).satisfies(ax.body)) {
+          set_bit(bits, ax.head);
+          changed = true;
+        }
+      }
+    }
+  }
+  std::vector<PropId> props;
+  state_props(StateView(bits), props);
+  return props;
+}
+
+RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type)
+    : task_(&task), num_facts_(task.num_facts()), num_props_(task.num_facts()) {
+  build_negated_axioms(task);
+  for (OperatorId o = 0; o < task.num_operators(); ++o) {
+    const GroundOperator& op = task.operators[o];
+    const int cost = adjusted_cost(task, op, cost_type);
+    std::vector<PropId> adds;
+    bool has_conditional = false;
+    std::vector<std::vector<PropId>> conditions(op.effects.size());
+    for (std::size_t k = 0; k < op.effects.size(); ++k) {
+      const GroundEffect& e = op.effects[k];
+      if (!e.is_add) continue;
+      conditions[k] = relaxed_condition(e.condition);
+      if (conditions[k].empty()) {
+        adds.push_back(e.fact);  // a condition of negative basic literals only is relaxed away
+      } else {
+        has_conditional = true;
+      }
+    }
+    PropId fired = -1;
+    if (has_conditional) {
+      fired = num_props_++;
+      adds.push_back(fired);
+    }
+    std::sort(adds.begin(), adds.end());
+    adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
+    add_op(relaxed_condition(op.precondition), std::move(adds), cost, o, false);
+    if (!has_conditional) continue;
+    for (std::size_t k = 0; k < op.effects.size(); ++k) {
+      if (!op.effects[k].is_add || conditions[k].empty()) continue;
+      std::vector<PropId> pre = std::move(conditions[k]);
+      pre.push_back(fired);
+      add_op(std::move(pre), {op.effects[k].fact}, 0, o, true);
+    }
+  }
+  for (const GroundAxiom& ax : task.axioms) {
+    add_op(relaxed_condition(ax.body), {ax.head}, 0, -1, false);
+  }
+  for (std::size_t i = 0; i < negated_bodies_.size(); ++i) {
+    add_op(negated_bodies_[i], {negated_heads_[i]}, 0, -1, false);
+  }
+  goal_ = relaxed_condition(task.goal);
+  std::sort(goal_.begin(), goal_.end());
+
+  // Index consumers and achievers (counting sort into flat arrays).
+  consumer_offsets_.assign(num_props_ + 1, 0);
+  for (PropId p : pre_props_) ++consumer_offsets_[p + 1];
+  for (int p = 0; p < num_props_; ++p) consumer_offsets_[p + 1] += consumer_offsets_[p];
+  consumers_.resize(pre_props_.size());
+  std::vector<int> fill(consumer_offsets_.begin(), consumer_offsets_.end() - 1);
+  achievers_.assign(num_props_, {});
+  for (int i = 0; i < static_cast<int>(ops_.size()); ++i) {
+    const RelaxedOperator& op = ops_[i];
+    for (int k = op.pre_begin; k < op.pre_end; ++k) consumers_[fill[pre_props_[k]]++] = i;
+    for (int k = op.eff_begin; k < op.eff_end; ++k) achievers_[eff_props_[k]].push_back(i);
+    if (op.pre_begin == op.pre_end) unconditioned_.push_back(i);
+  }
+}
+
+void RelaxedTask::add_op(std::vector<PropId> pre, std::vector<PropId> eff, int cost, OperatorId op,
+                         bool conditional) {
+  std::sort(pre.begin(), pre.end());
+  pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+  RelaxedOperator r;
+  r.pre_begin = static_cast<int>(pre_props_.size());
+  pre_props_.insert(pre_props_.end(), pre.begin(), pre.end());
+  r.pre_end = static_cast<int>(pre_props_.size());
+  r.eff_begin = static_cast<int>(eff_props_.size());
+  eff_props_.insert(eff_props_.end(), eff.begin(), eff.end());
+  r.eff_end = static_cast<int>(eff_props_.size());
+  r.cost = cost;
+  r.op = op;
+  r.is_conditional = conditional;
+  ops_.push_back(r);
+}
+
+}  // namespace fleetplan::planner

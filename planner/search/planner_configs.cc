@@ -1,0 +1,233 @@
+#include "planner/search/planner_configs.h"
+
+#include <spdlog/spdlog.h>
+
+#include <memory>
+
+#include "planner/errors.h"
+#include "planner/heuristics/landmark_count.h"
+#include "planner/heuristics/lm_cut.h"
+#include "planner/heuristics/relaxation_heuristic.h"
+#include "planner/heuristics/simple_heuristics.h"
+#include "planner/search/eager_search.h"
+#include "planner/search/lazy_search.h"
+#include "planner/search/search_control.h"
+#include "planner/search/state_model.h"
+
+namespace fleetplan::planner {
+namespace {
+
+// One search phase: the heuristics it owns and how to search with them.
+struct Phase {
+  std::vector<std::unique_ptr<Heuristic>> owned;
+  SearchOptions options;
+  bool lazy = false;
+
+  Heuristic* add(std::unique_ptr<Heuristic> h, bool preferred) {
+    owned.push_back(std::move(h));
+    options.heuristics.push_back(owned.back().get());
+    if (preferred) options.preferred.push_back(owned.back().get());
+    return owned.back().get();
+  }
+  std::unique_ptr<SearchAlgorithm> make(const GroundTask& task) const {
+    if (lazy) return std::make_unique<LazySearch>(task, options);
+    return std::make_unique<EagerSearch>(task, options);
+  }
+};
+
+// LAMA's pair of heuristics: h^FF (preferred operators) and landmark count.
+Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType search_costs,
+                 bool greedy, int weight) {
+  Phase p;
+  p.lazy = true;
+  p.add(std::make_unique<FFHeuristic>(task, heuristic_costs), true);
+  p.add(std::make_unique<LandmarkCountHeuristic>(task, heuristic_costs), true);
+  p.options.cost_type = search_costs;
+  p.options.greedy = greedy;
+  p.options.weight = weight;
+  p.options.reopen_closed = !greedy;
+  return p;
+}
+
+struct ConfigInfo {
+  const char* name;
+  const char* help;
+  bool optimal;
+  // Phase number i of the configuration (anytime ones have several); false when there is none.
+  bool (*phase)(const GroundTask&, int, Phase&);
+};
+
+bool lama_first(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  return true;
+}
+
+bool lama(const GroundTask& task, int i, Phase& p) {
+  // As Fast Downward's lama alias: unit costs first, then cost+1, weights falling to 1 (the
+  // last phase repeats while it keeps finding better plans).
+  static constexpr int kWeights[] = {5, 3, 2, 1};
+  if (!task.has_action_costs) {
+    if (i == 0) {
+      p = lama_phase(task, CostType::kNormal, CostType::kNormal, true, 1);
+    } else {
+      p = lama_phase(task, CostType::kNormal, CostType::kNormal, false,
+                     kWeights[std::min(i - 1, 3)]);
+    }
+    return true;
+  }
+  if (i == 0) {
+    p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  } else if (i == 1) {
+    p = lama_phase(task, CostType::kPlusOne, CostType::kPlusOne, true, 1);
+  } else {
+    p = lama_phase(task, CostType::kPlusOne, CostType::kPlusOne, false,
+                   kWeights[std::min(i - 2, 3)]);
+  }
+  return true;
+}
+
+template <typename H, bool kEager, bool kPreferred>
+bool greedy_with(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p.lazy = !kEager;
+  p.add(std::make_unique<H>(task, CostType::kNormal), kPreferred);
+  return true;
+}
+
+bool gbfs_goalcount(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p.add(std::make_unique<GoalCountHeuristic>(task), false);
+  return true;
+}
+
+template <typename H>
+bool astar_with(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p.add(std::make_unique<H>(task, CostType::kNormal), false);
+  p.options.greedy = false;
+  p.options.reopen_closed = true;
+  return true;
+}
+
+bool wastar_ff(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p.add(std::make_unique<FFHeuristic>(task, CostType::kNormal), true);
+  p.options.greedy = false;
+  p.options.weight = 3;
+  p.options.reopen_closed = true;
+  return true;
+}
+
+constexpr ConfigInfo kConfigs[] = {
+    {"lama-first", "lazy GBFS, h^FF + landmark count, preferred operators, unit costs (default)",
+     false, lama_first},
+    {"lama",
+     "anytime LAMA: lama-first, then lazy weighted A* w=5,3,2,1, better plans until the "
+     "time limit",
+     false, lama},
+    {"gbfs-ff", "eager GBFS with h^FF and preferred operators", false,
+     greedy_with<FFHeuristic, true, true>},
+    {"astar-lmcut", "A* with LM-cut (optimal)", true, astar_with<LmCutHeuristic>},
+    {"astar-blind", "A* with the blind heuristic (optimal; small tasks only)", true,
+     astar_with<BlindHeuristic>},
+    {"astar-hmax", "A* with h^max (optimal)", true, astar_with<MaxHeuristic>},
+    {"lazy-gbfs-ff", "lazy GBFS with h^FF and preferred operators", false,
+     greedy_with<FFHeuristic, false, true>},
+    {"gbfs-add", "eager GBFS with h^add", false, greedy_with<AdditiveHeuristic, true, false>},
+    {"gbfs-goalcount", "eager GBFS with the goal-count heuristic", false, gbfs_goalcount},
+    {"wastar-ff", "eager weighted A* (w=3) with h^FF and preferred operators", false, wastar_ff},
+};
+
+const ConfigInfo* find_config(const std::string& name) {
+  for (const ConfigInfo& c : kConfigs) {
+    if (name == c.name) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<std::string> config_names() {
+  std::vector<std::string> names;
+  for (const ConfigInfo& c : kConfigs) names.emplace_back(c.name);
+  return names;
+}
+
+std::string config_help() {
+  std::string out;
+  for (const ConfigInfo& c : kConfigs) {
+    out += fmt::format("  {:<15} {}\n", c.name, c.help);
+  }
+  return out;
+}
+
+bool is_config(const std::string& name) {
+  return find_config(name) != nullptr;
+}
+
+PlannerResult run_planner(const GroundTask& task, const PlannerOptions& options) {
+  const ConfigInfo* config = find_config(options.config);
+  if (config == nullptr) {
+    throw InputError({}, "unknown search configuration '" + options.config +
+                             "'; known configurations:\n" + config_help());
+  }
+  SearchLimits limits = SearchLimits::from(options.time_limit_s, options.memory_limit_mb);
+  limits.progress_interval_s = options.progress_interval_s;
+
+  {
+    RelaxationExploration exploration(task, CostType::kOne);
+    StateModel model(task);
+    const std::vector<StateWord> init = model.initial_state();
+    if (!exploration.goal_reachable(StateView(init))) {
+      throw Unsolvable("proved unsolvable: the goal is unreachable even in the delete relaxation");
+    }
+  }
+
+  PlannerResult result;
+  long long bound = std::numeric_limits<int>::max();
+  for (int i = 0;; ++i) {
+    Phase phase;
+    if (!config->phase(task, i, phase)) break;
+    phase.options.limits = limits;
+    phase.options.bound = static_cast<int>(bound);
+    if (i > 0) spdlog::info("Anytime phase {} (bound {})", i + 1, bound);
+    SearchResult r;
+    try {
+      r = phase.make(task)->search();
+    } catch (const LimitReached&) {
+      if (result.plans_found == 0) throw;
+      spdlog::info("Limit reached; keeping the best plan (cost {})", result.cost);
+      return result;
+    }
+    result.statistics.expanded += r.statistics.expanded;
+    result.statistics.evaluated += r.statistics.evaluated;
+    result.statistics.generated += r.statistics.generated;
+    result.statistics.reopened += r.statistics.reopened;
+    result.statistics.dead_ends += r.statistics.dead_ends;
+    result.statistics.registered_states += r.statistics.registered_states;
+    result.statistics.seconds += r.statistics.seconds;
+    if (r.solved) {
+      spdlog::info("Plan found: length {}, cost {}", r.plan.size(), r.cost);
+      result.plan = r.plan;
+      result.cost = r.cost;
+      ++result.plans_found;
+      bound = r.cost;
+      result.proved_optimal = config->optimal;
+      if (options.on_plan) options.on_plan(r.plan, r.cost);
+      if (r.cost == 0) break;
+      continue;
+    }
+    if (result.plans_found == 0) {
+      throw Unsolvable("proved unsolvable: search space exhausted");
+    }
+    // A bounded phase that exhausts with weight 1 proves the best plan optimal.
+    if (!phase.options.greedy && phase.options.weight == 1) {
+      result.proved_optimal = true;
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace fleetplan::planner

@@ -1,0 +1,70 @@
+// What every search algorithm shares: its inputs (heuristics, cost type, bound, limits), its
+// statistics and its result, and the interface the named configurations drive.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "planner/ground_task.h"
+#include "planner/heuristics/heuristic.h"
+
+namespace fleetplan::planner {
+
+using SearchClock = std::chrono::steady_clock;
+
+struct SearchLimits {
+  SearchClock::time_point deadline = SearchClock::time_point::max();
+  std::size_t memory_limit_bytes = 0;  // resident set size; 0: no limit
+  double progress_interval_s = 5;      // a progress line on stderr this often
+
+  static SearchLimits from(double time_limit_s, std::size_t memory_limit_mb);
+};
+
+struct SearchStatistics {
+  long long expanded = 0;
+  long long evaluated = 0;  // heuristic evaluations of states (all heuristics count once)
+  long long generated = 0;  // successor states produced
+  long long reopened = 0;
+  long long dead_ends = 0;
+  int registered_states = 0;
+  double seconds = 0;
+};
+
+// Options every algorithm takes. Heuristics are not owned: the configuration owns them, so
+// that the iterations of an anytime search share heuristics (and their caches).
+struct SearchOptions {
+  std::vector<Heuristic*> heuristics;  // one open list (and one preferred one) per heuristic
+  std::vector<Heuristic*> preferred;   // whose preferred operators are used; subset of the above
+  CostType cost_type = CostType::kNormal;  // costs as g sees them (open list keys)
+  // Prune every path whose real cost reaches this (anytime search: beat the best plan so far).
+  int bound = std::numeric_limits<int>::max();
+  int boost = 1000;  // priority bonus of the preferred open lists on progress (LAMA)
+  bool reopen_closed = false;
+  // Open list key: greedy orders by h alone; otherwise by g + weight * h, ties by h.
+  bool greedy = true;
+  int weight = 1;
+  SearchLimits limits;
+};
+
+struct SearchResult {
+  bool solved = false;  // false: search space exhausted under the bound
+  std::vector<OperatorId> plan;
+  long long cost = 0;  // real cost (the task's costs)
+  SearchStatistics statistics;
+};
+
+class SearchAlgorithm {
+ public:
+  virtual ~SearchAlgorithm() = default;
+  // Throws LimitReached when a limit is hit; returns solved == false when it proves that no
+  // plan cheaper than the bound exists.
+  virtual SearchResult search() = 0;
+};
+
+// Sum of the task's costs of a plan.
+long long plan_cost(const GroundTask& task, const std::vector<OperatorId>& plan);
+
+}  // namespace fleetplan::planner

@@ -1,0 +1,92 @@
+// Landmarks and the landmark-count heuristic on hand-made tasks.
+#include <gtest/gtest.h>
+
+#include "planner/heuristics/landmark_count.h"
+#include "planner/heuristics/landmark_graph.h"
+#include "tests/planner/heuristics/test_tasks.h"
+
+namespace fleetplan::planner {
+namespace {
+
+std::vector<StateWord> pack(const GroundTask& task, const std::vector<FactId>& facts) {
+  std::vector<StateWord> w(std::max(1, words_for_facts(task.num_facts())), 0);
+  for (FactId f : facts) set_bit(w, f);
+  return w;
+}
+
+// Diamond: every fact is a landmark (each goal has one achiever); labels give
+// a < g1, a < g2, b < g2, s < everything.
+TEST(LandmarkGraph, DiamondLandmarksAndOrderings) {
+  const GroundTask task = testing::diamond_task();
+  const LandmarkGraph graph(task);
+  ASSERT_EQ(graph.size(), 5);
+  for (FactId f = 0; f < 5; ++f) EXPECT_GE(graph.find(f), 0) << task.facts[f].name;
+  const Landmark& g2 = graph.landmarks()[graph.find(4)];
+  EXPECT_TRUE(g2.is_goal);
+  EXPECT_EQ(g2.first_achievers, (std::vector<OperatorId>{3}));
+  std::vector<int> gn = g2.greedy_necessary_parents;
+  std::sort(gn.begin(), gn.end());
+  EXPECT_EQ(gn, (std::vector<int>{graph.find(1), graph.find(2)}));
+  EXPECT_TRUE(graph.landmarks()[graph.find(0)].true_in_initial_state);
+  EXPECT_EQ(g2.natural_parents.size(), 3u);  // s, a, b
+}
+
+// A fact that only one of two achiever paths uses is no landmark.
+TEST(LandmarkGraph, AlternativesAreNotLandmarks) {
+  testing::TaskBuilder b;
+  const FactId s = b.fact("s"), x = b.fact("x"), y = b.fact("y"), g = b.fact("g");
+  b.op("via-x", {s}, {x});
+  b.op("via-y", {s}, {y});
+  b.op("gx", {x}, {g});
+  b.op("gy", {y}, {g});
+  b.init({s});
+  b.goal({g});
+  const GroundTask task = b.build();
+  const LandmarkGraph graph(task);
+  EXPECT_EQ(graph.find(x), -1);
+  EXPECT_EQ(graph.find(y), -1);
+  EXPECT_GE(graph.find(g), 0);
+  EXPECT_EQ(graph.size(), 2);  // s and g
+}
+
+// Landmark count: 4 landmarks to reach from the initial state; after o1, 3; reaching a
+// landmark is remembered along the path even after it is deleted.
+TEST(LandmarkCount, CountsAndRemembersAlongThePath) {
+  const GroundTask task = testing::diamond_task();
+  LandmarkCountHeuristic h(task, CostType::kOne);
+  const auto init = pack(task, {0});
+  h.notify_initial_state(StateView(init), 0);
+  EXPECT_EQ(h.compute(StateView(init), 0, nullptr), 4);
+  const auto after_o1 = pack(task, {0, 1});
+  h.notify_transition(0, 0, StateView(after_o1), 1);
+  EXPECT_EQ(h.compute(StateView(after_o1), 1, nullptr), 3);
+  // A state where a was deleted again (not reachable in this task, but the heuristic only
+  // sees the path): a is still needed (greedy-necessary for g1, g2), so it counts again.
+  const auto lost_a = pack(task, {0});
+  h.notify_transition(1, 1, StateView(lost_a), 2);
+  EXPECT_EQ(h.compute(StateView(lost_a), 2, nullptr), 4);
+}
+
+// A goal reached and lost again counts again.
+TEST(LandmarkCount, LostGoalIsNeededAgain) {
+  testing::TaskBuilder b;
+  const FactId g = b.fact("g"), h_fact = b.fact("h");
+  b.op("add-g", {}, {g});
+  b.op("add-h-del-g", {g}, {h_fact}, {g});
+  b.init({});
+  b.goal({g, h_fact});
+  const GroundTask task = b.build();
+  LandmarkCountHeuristic h(task, CostType::kOne);
+  const auto s0 = pack(task, {});
+  h.notify_initial_state(StateView(s0), 0);
+  EXPECT_EQ(h.compute(StateView(s0), 0, nullptr), 2);
+  const auto s1 = pack(task, {g});
+  h.notify_transition(0, 0, StateView(s1), 1);
+  EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), 1);
+  const auto s2 = pack(task, {h_fact});
+  h.notify_transition(1, 1, StateView(s2), 2);
+  EXPECT_EQ(h.compute(StateView(s2), 2, nullptr), 1);  // g again
+}
+
+}  // namespace
+}  // namespace fleetplan::planner
