@@ -15,6 +15,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(FLEETPLAN_WERROR "Treat warnings as errors" OFF)
 option(FLEETPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLEETPLAN_BUILD_BENCH "Build the benchmark runners" ON)
+include(cmake/Sanitizers.cmake)  # FLEETPLAN_SANITIZE
+include(cmake/Fuzz.cmake)        # FLEETPLAN_FUZZ (clang)
 
 # Every dependency comes from Debian's packages; nothing is downloaded.
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

@@ -1,6 +1,8 @@
 // parse_domain / parse_problem: run the grammar over the whole text and sort the sections.
 #include <boost/spirit/home/x3.hpp>
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include "planner/pddl/front_end.h"
 #include "planner/pddl/grammar.h"
@@ -12,9 +14,32 @@ namespace {
 
 namespace x3 = boost::spirit::x3;
 
+// The grammar and the semantic pass recurse once per parenthesis, so absurd nesting would
+// overflow the stack (issue 6: about 3000 levels did under AddressSanitizer). Real PDDL
+// stays below 20; this leaves the later passes, which recurse too, a wide margin.
+constexpr int kMaxNesting = 256;
+
+// Throws SyntaxError at the first '(' nested deeper than kMaxNesting (comments skipped).
+void check_nesting(const SourceText& source) {
+  const std::string_view text = source.text();
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ';') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '(' && ++depth > kMaxNesting) {
+      throw SyntaxError(source.location_at(i), "parentheses nested deeper than " +
+                                                   std::to_string(kMaxNesting) + " levels");
+    } else if (c == ')' && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 // Parses `text` with `rule` into `result`; the positions go into `source`.
 template <typename Rule, typename Attribute>
 void run_grammar(const Rule& rule, SourceText& source, Attribute& result) {
+  check_nesting(source);
   const std::string_view text = source.text();
   grammar::ParseState state;
   state.source = &source;

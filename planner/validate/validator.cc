@@ -178,8 +178,10 @@ ValidationReport validate_plan(const LiftedTask& task, const Plan& plan,
       return report;
     }
   }
+  // Written as "not within tolerance" so that a stated NaN ("; cost = nan") is a mismatch too.
   if (options.check_stated_cost && plan.stated_cost &&
-      std::fabs(*plan.stated_cost - report.cost) > 1e-6 * std::max(1.0, std::fabs(report.cost))) {
+      !(std::fabs(*plan.stated_cost - report.cost) <=
+        1e-6 * std::max(1.0, std::fabs(report.cost)))) {
     report.failure = ValidationFailure{Kind::kCostMismatch,
                                        -1,
                                        {number(*plan.stated_cost), number(report.cost)},
