@@ -1,7 +1,7 @@
 // bench_ground: parse and ground every instance of a suite and compare with Fast Downward.
 //
 //   bench_ground [--suite suite.tsv] [--baseline fd-lama.tsv] [--benchmarks DIR]
-//                [--domain SUBSTRING] [--tsv OUT] [--json OUT]
+//                [--domain SUBSTRING] [--no-mutex] [--tsv OUT] [--json OUT]
 //
 // Prints one line per instance as it goes (our operators against Fast Downward's ground_ops,
 // our parse+ground time against its translate_s) and a table per domain at the end. The
@@ -61,6 +61,7 @@ double number(const std::string& s) {
 struct Row {
   std::string domain, problem, error;
   int ops = 0, facts = 0, axioms = 0;
+  std::size_t mutex_groups = 0, ops_dropped_mutex = 0, invariant_candidates = 0;
   double fd_ops = -1, fd_s = -1;
   double parse_s = 0, normalize_s = 0, ground_s = 0;
   double total_s() const { return parse_s + normalize_s + ground_s; }
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
                                "folder the suite's paths are relative to")(
       "domain", po::value(&filter)->default_value(""), "only domains containing this")(
       "keep-irrelevant", "do not remove irrelevant operators")(
+      "no-mutex", "no invariant synthesis, no mutex pruning (GroundOptions::mutex_pruning)")(
       "repeat", po::value<int>()->default_value(3),
       "runs per instance; the fastest counts (the machine is shared and noisy)")(
       "dump", "print every operator and axiom of each instance")("verbose",
@@ -161,7 +163,11 @@ int main(int argc, char** argv) {
         GroundStatistics stats;
         fleetplan::planner::GroundOptions ground_options;
         ground_options.remove_irrelevant = vm.count("keep-irrelevant") == 0;
+        ground_options.mutex_pruning = vm.count("no-mutex") == 0;
         task = fleetplan::planner::ground(lifted, &stats, ground_options);
+        row.mutex_groups = stats.mutex_groups.size();
+        row.ops_dropped_mutex = stats.operators_dropped_mutex;
+        row.invariant_candidates = stats.invariant_candidates;
         if (run == 0 || parse_s + stats.normalize_seconds + stats.ground_seconds < row.total_s()) {
           row.parse_s = parse_s;
           row.normalize_s = stats.normalize_seconds;
@@ -232,11 +238,13 @@ int main(int argc, char** argv) {
   if (!tsv_out.empty()) {
     std::ofstream out(tsv_out);
     out << "domain\tproblem\tops\tfd_ops\tops_ratio\tfacts\taxioms\tparse_s\tnormalize_s\tground_s"
-           "\tfd_translate_s\tspeedup\terror\n";
+           "\tfd_translate_s\tspeedup\tmutex_groups\tops_dropped_mutex\tinvariant_"
+           "candidates\terror\n";
     for (const auto& r : rows) {
       out << r.domain << '\t' << r.problem << '\t' << r.ops << '\t' << r.fd_ops << '\t'
           << r.ops_ratio() << '\t' << r.facts << '\t' << r.axioms << '\t' << r.parse_s << '\t'
           << r.normalize_s << '\t' << r.ground_s << '\t' << r.fd_s << '\t' << r.speedup() << '\t'
+          << r.mutex_groups << '\t' << r.ops_dropped_mutex << '\t' << r.invariant_candidates << '\t'
           << r.error << '\n';
     }
   }
@@ -255,6 +263,9 @@ int main(int argc, char** argv) {
                    {"ground_s", r.ground_s},
                    {"fd_translate_s", r.fd_s},
                    {"speedup", r.speedup()},
+                   {"mutex_groups", r.mutex_groups},
+                   {"ops_dropped_mutex", r.ops_dropped_mutex},
+                   {"invariant_candidates", r.invariant_candidates},
                    {"error", r.error}});
     }
     std::ofstream(json_out) << j.dump(2) << "\n";

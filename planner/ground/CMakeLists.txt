@@ -5,7 +5,9 @@ add_library(fleetplan_ground
   grounder.cc
   h2_pruning.cc
   instantiate.cc
+  invariants.cc
   join.cc
+  mutex_groups.cc
   relaxed_exploration.cc
   relevance.cc
 )

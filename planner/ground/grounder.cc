@@ -7,7 +7,9 @@
 
 #include "planner/ground/h2_pruning.h"
 #include "planner/ground/instantiate.h"
+#include "planner/ground/invariants.h"
 #include "planner/ground/join.h"
+#include "planner/ground/mutex_groups.h"
 #include "planner/ground/relaxed_exploration.h"
 #include "planner/ground/relevance.h"
 #include "planner/normalize/normalize.h"
@@ -46,14 +48,29 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
   s.datalog_rules = explored.num_rules;
   s.queue_pushes = explored.queue_pushes;
   GroundTask result = instantiate(lifted, normalized, explored, domains, options, s);
+  std::vector<Invariant> invariants;
+  std::vector<std::vector<FactId>> groups, variables;
+  if (options.mutex_pruning) {
+    InvariantStatistics is;
+    invariants = find_invariants(normalized, {}, &is);
+    s.invariant_candidates = is.candidates;
+    s.invariants = is.proved;
+    groups = instantiate_mutex_groups(invariants, result);
+    s.operators_dropped_mutex = remove_mutex_operators(result, groups).operators_removed;
+    if (options.variable_relevance) variables = choose_variables(groups, result.num_facts());
+  }
   if (options.h2_pruning) s.operators_dropped_h2 = remove_h2_unreachable(result).operators_removed;
   if (options.remove_irrelevant) {
+    const bool by_variables = options.mutex_pruning && options.variable_relevance;
     const RelevanceStatistics r = remove_irrelevant(
-        result, options.polarity_relevance ? Relevance::kPolarity : Relevance::kCausal);
+        result, options.polarity_relevance ? Relevance::kPolarity : Relevance::kCausal,
+        by_variables ? &variables : nullptr);
     s.operators_dropped_irrelevant = r.operators_removed;
     s.axioms_dropped_irrelevant = r.axioms_removed;
   }
   compact(result);
+  // Fact ids changed: instantiate the groups again on the final facts.
+  if (options.mutex_pruning) s.mutex_groups = instantiate_mutex_groups(invariants, result);
   s.ground_seconds = seconds_since(t1);
 
   for (const auto& w : s.warnings) spdlog::warn("{}", w.format());
@@ -62,12 +79,14 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
   }
   spdlog::debug(
       "grounded {}/{}: {} rules, {} reachable atoms, {} action instances -> {} operators "
-      "({} contradictory, {} no-op, {} duplicate, {} irrelevant dropped), {} facts, {} axioms; "
+      "({} contradictory, {} no-op, {} duplicate, {} mutex, {} irrelevant dropped), {} facts, {} "
+      "axioms; "
       "normalise {:.3f} s, ground {:.3f} s",
       lifted.domain_name, lifted.problem_name, s.datalog_rules, s.reachable_atoms,
       s.reachable_actions, result.num_operators(), s.operators_dropped_contradictory,
-      s.operators_dropped_noop, s.operators_dropped_duplicate, s.operators_dropped_irrelevant,
-      result.num_facts(), result.axioms.size(), s.normalize_seconds, s.ground_seconds);
+      s.operators_dropped_noop, s.operators_dropped_duplicate, s.operators_dropped_mutex,
+      s.operators_dropped_irrelevant, result.num_facts(), result.axioms.size(), s.normalize_seconds,
+      s.ground_seconds);
   return result;
 }
 

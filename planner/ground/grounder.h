@@ -1,9 +1,10 @@
 // ground(): LiftedTask -> GroundTask (planner/ground_task.h), the planner's grounding stage.
 //
 // normalize (planner/normalize) -> relaxed exploration (relaxed_exploration.h) -> instantiation
-// of the reachable operators and axioms (instantiate.h) -> removal of what cannot help reach the
-// goal (relevance.h). Static atoms are evaluated away; only facts that can change, or that
-// axioms derive, remain.
+// of the reachable operators and axioms (instantiate.h) -> mutex groups from invariant synthesis
+// (invariants.h, mutex_groups.h) and removal of operators with mutex preconditions -> removal of
+// what cannot help reach the goal (relevance.h), over Fast Downward's finite-domain variables.
+// Static atoms are evaluated away; only facts that can change, or that axioms derive, remain.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +32,14 @@ struct GroundOptions {
   // useless than Fast Downward's mutex invariants, and the operator counts are meant to match
   // Fast Downward's; search may want it on.
   bool h2_pruning = false;
+  // Remove operators whose precondition needs two facts of one mutex group, the groups coming
+  // from Fast Downward-style invariant synthesis (invariants.h, mutex_groups.h), as Fast
+  // Downward's translator does.
+  bool mutex_pruning = true;
+  // With mutex_pruning and remove_irrelevant (causal): decide relevance on Fast Downward's
+  // finite-domain variables (the chosen mutex groups, see relevance.h), as its translator does,
+  // rather than fact by fact with every effect of a relevant operator relevant too.
+  bool variable_relevance = true;
   // See NormalizeOptions::max_clauses.
   std::size_t max_clauses = 1024;
 };
@@ -46,7 +55,13 @@ struct GroundStatistics {
   std::size_t operators_dropped_noop = 0;           // no effect left
   std::size_t operators_dropped_duplicate = 0;
   std::size_t operators_dropped_irrelevant = 0;
-  std::size_t operators_dropped_h2 = 0;  // never applicable (h^2), see h2_pruning.h
+  std::size_t operators_dropped_h2 = 0;     // never applicable (h^2), see h2_pruning.h
+  std::size_t operators_dropped_mutex = 0;  // mutex precondition, see mutex_groups.h
+  std::size_t invariant_candidates = 0;
+  std::size_t invariants = 0;  // proved
+  // Mutex groups of the returned task (fact ids of the result): at most one fact of a group is
+  // true in any reachable state. Empty when mutex_pruning is off.
+  std::vector<std::vector<FactId>> mutex_groups;
   std::size_t axioms_dropped_irrelevant = 0;
   bool goal_relaxed_reachable = true;
   std::vector<Diagnostic> warnings;  // e.g. non-integer action costs (rounded)

@@ -11,8 +11,10 @@ namespace {
 
 class RelevanceAnalysis {
  public:
-  RelevanceAnalysis(const GroundTask& task, Relevance kind)
+  RelevanceAnalysis(const GroundTask& task, Relevance kind,
+                    const std::vector<std::vector<FactId>>* variables)
       : task_(task),
+        variables_(variables),
         kind_(kind),
         pos_(task.num_facts(), false),
         neg_(task.num_facts(), false),
@@ -29,6 +31,14 @@ class RelevanceAnalysis {
     }
     for (int a = 0; a < static_cast<int>(task.axioms.size()); ++a) {
       axioms_of_[task.axioms[a].head].push_back(a);
+    }
+    if (variables_) {
+      variable_of_.assign(task.num_facts(), -1);
+      for (std::size_t v = 0; v < variables_->size(); ++v) {
+        for (FactId f : (*variables_)[v]) variable_of_[f] = static_cast<int>(v);
+      }
+      variable_done_pos_.assign(variables_->size(), false);
+      variable_done_neg_.assign(variables_->size(), false);
     }
   }
 
@@ -47,7 +57,7 @@ class RelevanceAnalysis {
             mark(op.precondition, false);
             for (const auto& eff : op.effects) {
               mark(eff.condition, false);
-              mark_fact(eff.fact, false);
+              if (!variables_) mark_fact(eff.fact, false);
             }
           }
         }
@@ -81,6 +91,14 @@ class RelevanceAnalysis {
     if (flags[f]) return;
     flags[f] = true;
     queue_.emplace_back(f, negative);
+    // A variable is relevant as a whole: so is every other value of it.
+    if (variables_ && variable_of_[f] >= 0) {
+      auto& done = negative ? variable_done_neg_ : variable_done_pos_;
+      const int v = variable_of_[f];
+      if (done[v]) return;
+      done[v] = true;
+      for (FactId g : (*variables_)[v]) mark_fact(g, negative);
+    }
   }
   // `flip`: the condition must become false (a negatively relevant derived fact's body).
   void mark(const Condition& c, bool flip) {
@@ -89,6 +107,9 @@ class RelevanceAnalysis {
   }
 
   const GroundTask& task_;
+  const std::vector<std::vector<FactId>>* variables_;
+  std::vector<int> variable_of_;
+  std::vector<bool> variable_done_pos_, variable_done_neg_;
   Relevance kind_;
   std::vector<bool> pos_, neg_;
   std::vector<std::vector<std::pair<OperatorId, int>>> adders_, deleters_;
@@ -109,8 +130,9 @@ void remap(Condition& c, const std::vector<FactId>& new_id) {
 
 }  // namespace
 
-RelevanceStatistics remove_irrelevant(GroundTask& task, Relevance kind) {
-  RelevanceAnalysis analysis(task, kind);
+RelevanceStatistics remove_irrelevant(GroundTask& task, Relevance kind,
+                                      const std::vector<std::vector<FactId>>* variables) {
+  RelevanceAnalysis analysis(task, kind, kind == Relevance::kCausal ? variables : nullptr);
   analysis.run();
   RelevanceStatistics stats;
   std::vector<GroundOperator> operators;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "planner/ground_task.h"
 
@@ -29,7 +30,14 @@ struct RelevanceStatistics {
 
 enum class Relevance { kCausal, kPolarity };
 
-RelevanceStatistics remove_irrelevant(GroundTask& task, Relevance kind = Relevance::kCausal);
+// With `variables` (kCausal only), relevance works on Fast Downward's finite-domain variables
+// instead: `variables` partitions facts into groups (choose_variables() in mutex_groups.h; a
+// fact in none is a binary variable of its own); a variable is relevant when the goal mentions it
+// or a relevant operator's precondition or effect condition does, and an operator when it has an
+// effect on a relevant variable. That is Fast Downward's causal graph with pre->eff arcs only:
+// unlike plain kCausal, an operator's other effects do not become relevant with it.
+RelevanceStatistics remove_irrelevant(GroundTask& task, Relevance kind = Relevance::kCausal,
+                                      const std::vector<std::vector<FactId>>* variables = nullptr);
 
 // Drops facts no operator, axiom or goal mentions, sorts the rest by (predicate, arguments)
 // and renumbers everything; sorts operators by schema and arguments.

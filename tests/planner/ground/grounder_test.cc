@@ -215,15 +215,23 @@ TEST(Grounder, H2PruningRemovesOperatorsNeedingMutexFacts) {
   b.init("ontable", {"b1"});
   b.init("handempty", {});
   b.goal(conj({b.atom("on", {b.obj("b1"), b.obj("b1")}), b.atom("ontable", {b.obj("b1")})}));
-  const GroundTask plain = ground(b.build());
+  GroundOptions plain_options;
+  plain_options.mutex_pruning = false;
+  const GroundTask plain = ground(b.build(), nullptr, plain_options);
   EXPECT_EQ(operator_names(plain),
             (Names{"(pick-up b1)", "(put-down b1)", "(stack b1 b1)", "(unstack b1 b1)"}));
-  GroundOptions h2;
+  GroundOptions h2 = plain_options;
   h2.h2_pruning = true;
   GroundStatistics stats;
   const GroundTask pruned = ground(b.build(), &stats, h2);
   EXPECT_EQ(operator_names(pruned), (Names{"(pick-up b1)", "(put-down b1)"}));
   EXPECT_EQ(stats.operators_dropped_h2, 2u);
+  // The mutex invariant {(holding ?x) (clear ?x) (on * ?x)} (the default) finds the same two:
+  // (stack b1 b1) needs (holding b1), (clear b1); (unstack b1 b1) needs (on b1 b1), (clear b1).
+  GroundStatistics mutex_stats;
+  EXPECT_EQ(operator_names(ground(b.build(), &mutex_stats)),
+            (Names{"(pick-up b1)", "(put-down b1)"}));
+  EXPECT_EQ(mutex_stats.operators_dropped_mutex, 2u);
 }
 
 }  // namespace

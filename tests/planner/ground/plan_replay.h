@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -45,6 +46,34 @@ class PlanReplayer {
     }
   }
 
+  // Also check, in every state visited, that at most one fact of each group holds (the mutex
+  // groups of GroundStatistics, on this task's facts).
+  void check_mutex_groups(const std::vector<std::vector<FactId>>* groups) { groups_ = groups; }
+
+  // A random walk of up to `steps` applicable operators from the initial state, checking the
+  // mutex groups on the way; ok unless a group is violated.
+  ReplayResult walk(int steps, unsigned seed) {
+    ReplayResult r;
+    state_.assign(task_.num_facts(), false);
+    for (FactId f : task_.initial_state) state_[f] = true;
+    evaluate_axioms();
+    std::mt19937 random(seed);
+    std::vector<const GroundOperator*> applicable;
+    for (int i = 0; i < steps; ++i) {
+      if (!mutexes_hold(r, "after " + std::to_string(i) + " random steps")) return r;
+      applicable.clear();
+      for (const auto& op : task_.operators) {
+        if (holds(op.precondition)) applicable.push_back(&op);
+      }
+      if (applicable.empty()) break;
+      const GroundOperator& op = *applicable[random() % applicable.size()];
+      apply(op);
+      r.cost += op.cost;
+    }
+    r.ok = mutexes_hold(r, "at the end of the walk");
+    return r;
+  }
+
   // skip_missing: steps naming no operator of the task are skipped (the task was pruned).
   ReplayResult run(const std::vector<std::string>& plan, bool skip_missing) {
     ReplayResult r;
@@ -61,6 +90,7 @@ class PlanReplayer {
         r.error = "step " + std::to_string(i + 1) + " " + plan[i] + ": no such operator";
         return r;
       }
+      if (!mutexes_hold(r, "before step " + std::to_string(i + 1))) return r;
       const GroundOperator* applicable = nullptr;
       for (auto it = first; it != last && !applicable; ++it) {
         if (holds(task_.operators[it->second].precondition)) {
@@ -74,6 +104,7 @@ class PlanReplayer {
       apply(*applicable);
       r.cost += applicable->cost;
     }
+    if (!mutexes_hold(r, "at the end")) return r;
     if (!holds(task_.goal)) {
       r.error = "the goal does not hold at the end";
       return r;
@@ -83,6 +114,24 @@ class PlanReplayer {
   }
 
  private:
+  bool mutexes_hold(ReplayResult& r, const std::string& where) const {
+    if (!groups_) return true;
+    for (const auto& group : *groups_) {
+      std::string names;
+      int count = 0;
+      for (FactId f : group) {
+        if (!state_[f]) continue;
+        ++count;
+        names += " " + task_.facts[f].name;
+      }
+      if (count > 1) {
+        r.error = "mutex group violated " + where + ":" + names;
+        return false;
+      }
+    }
+    return true;
+  }
+
   bool holds(const Condition& c) const {
     for (FactId f : c.pos) {
       if (!state_[f]) return false;
@@ -130,6 +179,7 @@ class PlanReplayer {
   const GroundTask& task_;
   std::unordered_multimap<std::string, OperatorId> by_name_;
   std::vector<bool> state_;
+  const std::vector<std::vector<FactId>>* groups_ = nullptr;
 };
 
 }  // namespace fleetplan::planner::testing

@@ -22,34 +22,18 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kMaxOperators = 5000;
 
-// Instances where our count is knowingly more than 10% off Fast Downward's.
+// Instances where our count is knowingly more than 10% off Fast Downward's. The mutex cases
+// (blocks, depot p01, barman) are gone with invariant synthesis (mutex_groups.h); rovers p02
+// (38 vs 31) was relevance: Fast Downward's causal graph has pre->eff arcs only, so taking an
+// image with a camera whose mode no goal asks for is irrelevant to it (relevance.h).
 const std::map<std::string, std::string> kExceptions = {
-    // Fast Downward's mutex invariants prove (holding x) and (clear x) exclusive and drop
-    // (stack x x) and, with (on x x) then unreachable, (unstack x x): 2n operators for n
-    // blocks. We do no mutex reasoning; the share falls below 10% from 11 blocks on.
-    {"blocks/probBLOCKS-4-1.pddl", "mutex"},
-    {"blocks/probBLOCKS-6-2.pddl", "mutex"},
-    {"blocks/probBLOCKS-7-2.pddl", "mutex"},
-    {"blocks/probBLOCKS-9-0.pddl", "mutex"},
-    {"blocks/probBLOCKS-10-1.pddl", "mutex"},
-    // The same for a hoist lifting a crate from itself / dropping it onto itself.
-    {"depot/p01.pddl", "mutex"},
-    // Barman: operators whose precondition is mutex for Fast Downward's invariants.
-    {"barman-sat11-strips/pfile06-022.pddl", "mutex"},
-    {"barman-sat11-strips/pfile06-024.pddl", "mutex"},
-    {"barman-sat11-strips/pfile07-028.pddl", "mutex"},
-    {"barman-sat11-strips/pfile08-030.pddl", "mutex"},
-    {"barman-sat11-strips/pfile08-032.pddl", "mutex"},
-    {"barman-sat11-strips/pfile09-035.pddl", "mutex"},
-    {"barman-sat11-strips/pfile10-040.pddl", "mutex"},
-    {"barman-sat11-strips/pfile10-039.pddl", "mutex"},
     // Fast Downward keeps identical copies of (stop f) from the disjunctive precondition's
     // split (4 per floor here); we merge duplicates.
     {"miconic-fulladl/f1-0.pddl", "duplicates"},
-    // Fast Downward has 7 operators fewer (31 of our 38; h^2 finds none of them never
-    // applicable); not explained yet. Exact on the 7 larger rovers instances.
-    {"rovers/p02.pddl", "unexplained"},
 };
+
+// Random walks that check the mutex groups on instances up to this size.
+constexpr double kMaxWalkOperators = 2000;
 
 std::vector<std::vector<std::string>> read_tsv(const fs::path& path) {
   std::ifstream in(path);
@@ -114,16 +98,6 @@ TEST_F(Suite, OperatorCountsMatchFastDownward) {
     const auto exception = kExceptions.find(row[2]);
     if (exception == kExceptions.end()) {
       EXPECT_LE(std::abs(ratio - 1), 0.10) << task.num_operators() << " vs " << ref.ops;
-    } else if (exception->second == "mutex") {
-      // Without mutex pruning we can only have more; with h^2 pruning (stronger than Fast
-      // Downward's invariants) no more than Fast Downward.
-      EXPECT_GE(ratio, 1.0) << task.num_operators() << " vs " << ref.ops;
-      EXPECT_LE(ratio, 1.3) << task.num_operators() << " vs " << ref.ops;
-      GroundOptions h2;
-      h2.h2_pruning = true;
-      EXPECT_LE(ground(lifted, nullptr, h2).num_operators(), ref.ops);
-    } else if (exception->second == "unexplained") {
-      EXPECT_LE(ratio, 1.25) << task.num_operators() << " vs " << ref.ops;
     } else {
       EXPECT_LT(ratio, 1.0) << task.num_operators() << " vs " << ref.ops;
     }
@@ -142,8 +116,12 @@ TEST_F(Suite, FastDownwardPlansReplay) {
     // Without relevance pruning every step must exist and apply, at Fast Downward's cost.
     GroundOptions all;
     all.remove_irrelevant = false;
-    const GroundTask full = ground(lifted, nullptr, all);
-    const auto r = testing::PlanReplayer(full).run(plan, false);
+    GroundStatistics stats;
+    const GroundTask full = ground(lifted, &stats, all);
+    // Fast Downward's plan visits reachable states only: no mutex group may break on it.
+    testing::PlanReplayer replayer(full);
+    replayer.check_mutex_groups(&stats.mutex_groups);
+    const auto r = replayer.run(plan, false);
     EXPECT_TRUE(r.ok) << r.error;
     if (r.ok && ref.cost >= 0) {
       EXPECT_EQ(r.cost, static_cast<long>(ref.cost));
@@ -162,6 +140,44 @@ TEST_F(Suite, FastDownwardPlansReplay) {
     const auto q = testing::PlanReplayer(strong).run(plan, true);
     EXPECT_TRUE(q.ok) << q.error << " (" << q.skipped << " steps skipped)";
   });
+}
+
+// The mutex groups are sound: random walks (delete effects included) never make two facts of
+// one group true together. Mutex pruning must not remove an operator a walk could apply, which
+// the walk on the unpruned task checks too.
+TEST_F(Suite, MutexGroupsHoldOnRandomWalks) {
+  std::size_t groups = 0;
+  for_each_instance([&](const auto& /*row*/, const Reference& ref, const LiftedTask& lifted) {
+    if (ref.ops > kMaxWalkOperators) return;
+    GroundOptions all;
+    all.remove_irrelevant = false;
+    all.mutex_pruning = false;
+    GroundTask unpruned = ground(lifted, nullptr, all);
+    all.mutex_pruning = true;
+    GroundStatistics stats;
+    const GroundTask full = ground(lifted, &stats, all);
+    groups += stats.mutex_groups.size();
+    // The unpruned task has every fact of the pruned one (it has more operators): carry the
+    // groups over by name.
+    std::map<std::string, FactId> id_of;
+    for (FactId f = 0; f < unpruned.num_facts(); ++f) id_of[unpruned.facts[f].name] = f;
+    std::vector<std::vector<FactId>> carried;
+    for (const auto& group : stats.mutex_groups) {
+      carried.emplace_back();
+      for (FactId f : group) {
+        const auto it = id_of.find(full.facts[f].name);
+        ASSERT_NE(it, id_of.end()) << full.facts[f].name;
+        carried.back().push_back(it->second);
+      }
+    }
+    testing::PlanReplayer walker(unpruned);
+    walker.check_mutex_groups(&carried);
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+      const auto w = walker.walk(60, seed);
+      EXPECT_TRUE(w.ok) << w.error;
+    }
+  });
+  EXPECT_GT(groups, 1000u);
 }
 
 }  // namespace
