@@ -2,11 +2,14 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 
+#include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/io/yaml_field.h"
 #include "dispatcher/model/road_map.h"
 #include "dispatcher/model/robot.h"
+#include "dispatcher/model/scenario.h"
 #include "dispatcher/model/task.h"
 
 namespace fleetplan::dispatcher {
@@ -20,6 +23,31 @@ struct PlaceBook {
 // `[x, y]` or the name of a location or waypoint. On a road map the place must be a waypoint.
 Location read_place(const YamlField& field, const PlaceBook& places);
 
-Task read_task(const YamlField& field, const PlaceBook& places, double start_clock);
+// A task given as PDDL instead of actions: the fields pddl_reader.cc interprets.
+struct PddlTaskFields {
+  std::optional<YamlField> problem;    // a problem file
+  std::optional<YamlField> goal;       // a goal over the `pddl` section's world
+  std::optional<YamlField> durations;  // schema -> minutes, for this task
+  bool present() const { return problem || goal; }
+};
+
+// With `pddl` null, the task must list its actions; otherwise it may instead give a problem or
+// a goal, returned in *pddl (its graph stays empty).
+Task read_task(const YamlField& field, const PlaceBook& places, double start_clock,
+               PddlTaskFields* pddl = nullptr);
+
+struct PlanningScenario;
+
+// scenario_reader.cc: the reader both entry points share; `planning` is null for a plain
+// scenario (then a `pddl` section is an error) and receives the PDDL parts otherwise.
+Scenario read_scenario_parts(const YamlField& root, const std::string& file_name,
+                             PlanningScenario* planning);
+
+// pddl_reader.cc: the `pddl` section (domain, planner, mapping) ...
+void read_pddl_section(const YamlField& field, const std::string& scenario_file,
+                       const PlaceBook& places, PlanningScenario& out);
+// ... and one PDDL task's request (after the pddl section).
+TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
+                               const PlanningScenario& planning);
 
 }  // namespace fleetplan::dispatcher

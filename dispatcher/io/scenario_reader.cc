@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/reader_parts.h"
 #include "dispatcher/io/scenario_error.h"
 #include "dispatcher/io/scenario_time.h"
@@ -173,13 +174,19 @@ Location read_place(const YamlField& field, const PlaceBook& places) {
                             : " (known: " + known + ")"));
 }
 
-Scenario read_scenario(std::string_view text, const std::string& file_name) {
-  const YamlField root = parse_yaml(text, file_name);
+Scenario read_scenario_parts(const YamlField& root, const std::string& file_name,
+                             PlanningScenario* planning) {
   // An empty document has no position of its own: point at its start.
   if (root.is_null())
     throw ScenarioError(root.source().locate(YAML::Mark()), "the scenario is empty");
   root.expect_keys({"name", "description", "seed", "start", "time_limit", "auction", "map",
-                    "locations", "robots", "tasks"});
+                    "locations", "robots", "tasks", "pddl"});
+  const auto pddl_section = root.find("pddl");
+  if (pddl_section && planning == nullptr) {
+    pddl_section->fail(
+        "this scenario plans its tasks from PDDL: use `fleetplan run` (dispatch "
+        "and compare take tasks with action lists)");
+  }
   Scenario scenario;
   scenario.source_file = file_name;
   scenario.name = file_stem(file_name);
@@ -230,22 +237,46 @@ Scenario read_scenario(std::string_view text, const std::string& file_name) {
   }
   if (scenario.robots.empty()) robots.fail("a scenario needs at least one robot");
 
+  if (pddl_section) read_pddl_section(*pddl_section, file_name, places, *planning);
+
   const YamlField tasks = root.require("tasks");
   std::set<std::string> task_ids;
+  std::map<std::string, PddlTaskFields> pddl_tasks;
   for (const YamlField& item : tasks.items()) {
-    Task task = read_task(item, places, start_clock);
+    PddlTaskFields pddl;
+    Task task = read_task(item, places, start_clock, pddl_section ? &pddl : nullptr);
     if (!task_ids.insert(task.id).second) {
       item.require("id").fail("duplicate task id '" + task.id + "'");
     }
+    if (pddl.present()) pddl_tasks.emplace(task.id, std::move(pddl));
     scenario.tasks.push_back(std::move(task));
   }
   if (scenario.tasks.empty()) tasks.fail("a scenario needs at least one task");
   std::stable_sort(scenario.tasks.begin(), scenario.tasks.end(),
                    [](const Task& a, const Task& b) { return a.release < b.release; });
+  if (planning != nullptr) {
+    for (const Task& task : scenario.tasks) {
+      if (auto it = pddl_tasks.find(task.id); it != pddl_tasks.end()) {
+        planning->requests.push_back(read_pddl_task(task, it->second, *planning));
+      }
+    }
+  }
   return scenario;
 }
 
-Scenario read_scenario_file(const std::string& path) {
+Scenario read_scenario(std::string_view text, const std::string& file_name) {
+  return read_scenario_parts(parse_yaml(text, file_name), file_name, nullptr);
+}
+
+PlanningScenario read_planning_scenario(std::string_view text, const std::string& file_name) {
+  PlanningScenario planning;
+  planning.scenario = read_scenario_parts(parse_yaml(text, file_name), file_name, &planning);
+  return planning;
+}
+
+namespace {
+
+std::string read_scenario_text(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     throw planner::FileError({path, 0, 0, ""}, "cannot read scenario '" + path + "': a directory");
@@ -257,7 +288,17 @@ Scenario read_scenario_file(const std::string& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return read_scenario(text.str(), path);
+  return text.str();
+}
+
+}  // namespace
+
+Scenario read_scenario_file(const std::string& path) {
+  return read_scenario(read_scenario_text(path), path);
+}
+
+PlanningScenario read_planning_scenario_file(const std::string& path) {
+  return read_planning_scenario(read_scenario_text(path), path);
 }
 
 }  // namespace fleetplan::dispatcher

@@ -46,9 +46,10 @@ Action read_action(const YamlField& field, const PlaceBook& places) {
 
 }  // namespace
 
-Task read_task(const YamlField& field, const PlaceBook& places, double start_clock) {
-  field.expect_keys(
-      {"id", "description", "release", "deadline", "priority", "price_base", "actions"});
+Task read_task(const YamlField& field, const PlaceBook& places, double start_clock,
+               PddlTaskFields* pddl) {
+  field.expect_keys({"id", "description", "release", "deadline", "priority", "price_base",
+                     "actions", "problem", "goal", "durations"});
   Task task;
   const YamlField id = field.require("id");
   task.id = id.text();
@@ -67,6 +68,25 @@ Task read_task(const YamlField& field, const PlaceBook& places, double start_clo
     task.price_base = price->number();
     if (task.price_base <= 0)
       price->fail(fmt::format("price_base must be > 0, got {}", task.price_base));
+  }
+
+  PddlTaskFields given{field.find("problem"), field.find("goal"), field.find("durations")};
+  if (given.problem && given.goal) given.goal->fail("give either `problem` or `goal`, not both");
+  if (given.present() || given.durations) {
+    const YamlField& first = given.problem ? *given.problem
+                             : given.goal  ? *given.goal
+                                           : *given.durations;
+    if (pddl == nullptr) {
+      first.fail(
+          "a task given as PDDL needs the top-level `pddl` section (its domain), and "
+          "`fleetplan run`");
+    }
+    if (!given.present()) first.fail("`durations` belongs to a task given by `problem` or `goal`");
+    if (auto actions = field.find("actions")) {
+      actions->fail("a task has either `actions` or a PDDL `problem`/`goal`, not both");
+    }
+    *pddl = std::move(given);
+    return task;
   }
 
   const YamlField actions = field.require("actions");

@@ -1,3 +1,6 @@
 fleetplan_add_test(test_deorder
   SOURCES deorder_test.cc
   LIBS fleetplan_decompose)
+fleetplan_add_test(decompose_test
+  SOURCES golden_plans_test.cc planning_scenario_test.cc task_planner_test.cc
+  LIBS fleetplan_decompose fleetplan_io fleetplan_validate fleetplan_pddl)

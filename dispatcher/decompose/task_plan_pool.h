@@ -1,0 +1,42 @@
+// Plans tasks concurrently: each submitted request is one isolated plan instance
+// (task_planner.h) run on a small thread pool (boost::asio::thread_pool). The caller gets a
+// future per task and waits only for the tasks it needs now - `fleetplan run` submits every task
+// in release order and collects them in that order; a live dispatcher submits a task when it is
+// released and collects it when it is planned.
+//
+// The mapping is shared read-only by every instance; nothing else is shared. Memory limits are
+// process-wide (resident set size), so with several threads a limit counts every instance.
+#pragma once
+
+#include <boost/asio/thread_pool.hpp>
+#include <future>
+#include <memory>
+
+#include "dispatcher/decompose/task_planner.h"
+
+namespace fleetplan::dispatcher {
+
+class TaskPlanPool {
+ public:
+  struct Options {
+    int threads = 0;  // 0: std::thread::hardware_concurrency(), at least 1
+  };
+
+  TaskPlanPool(DecomposeMapping mapping, const Options& options);
+  explicit TaskPlanPool(DecomposeMapping mapping) : TaskPlanPool(std::move(mapping), Options{}) {}
+  // Waits for the instances still running.
+  ~TaskPlanPool();
+  TaskPlanPool(const TaskPlanPool&) = delete;
+  TaskPlanPool& operator=(const TaskPlanPool&) = delete;
+
+  // Queues the request (first come, first planned); never throws for a bad task.
+  std::shared_future<PlannedTask> submit(TaskPlanRequest request);
+  int threads() const { return threads_; }
+
+ private:
+  std::shared_ptr<const DecomposeMapping> mapping_;
+  int threads_ = 1;
+  boost::asio::thread_pool pool_;
+};
+
+}  // namespace fleetplan::dispatcher

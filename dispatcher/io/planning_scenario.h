@@ -1,0 +1,41 @@
+// A scenario whose tasks are given as PDDL (a problem file or a goal) instead of action lists:
+// the input of `fleetplan run` and `fleetplan demo` (docs/scenarios.md, section `pddl`).
+//
+// The reader checks what it can before any planning: the domain parses and names the mapped
+// actions and parameters, problem files exist, the planner configuration is known, and every
+// field has the right type and range (ScenarioError with the field's line and column). Planning
+// each task is decompose/'s job (task_planner.h); a task that cannot be planned is reported then.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dispatcher/decompose/decompose_mapping.h"
+#include "dispatcher/decompose/task_planner.h"
+#include "dispatcher/model/scenario.h"
+
+namespace fleetplan::dispatcher {
+
+struct PlanningScenario {
+  // The fleet, the map and every task. A PDDL task's graph is empty until it is planned.
+  Scenario scenario;
+  std::string scenario_file;  // the file read; relative paths in it are relative to its folder
+  std::string domain_file;    // resolved: absolute or relative to the current directory
+  std::string domain_name;
+  DecomposeMapping mapping;
+  std::vector<std::string> domain_actions;  // schema names, lower-case
+  planner::PlannerOptions planner;          // every task's search configuration and limits
+  int planner_threads = 0;                  // 0: one per core
+  // The world a task given as a goal is planned in (PDDL text of objects and init).
+  std::string world_objects, world_init;
+  // One per PDDL task, in release order (the order of scenario.tasks).
+  std::vector<TaskPlanRequest> requests;
+};
+
+// Throws planner::FileError when the file cannot be read, ScenarioError when it is invalid.
+// Relative paths inside the file are relative to the file's folder.
+PlanningScenario read_planning_scenario_file(const std::string& path);
+PlanningScenario read_planning_scenario(std::string_view text, const std::string& file_name);
+
+}  // namespace fleetplan::dispatcher
