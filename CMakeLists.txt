@@ -48,3 +48,6 @@ endif()
 if(FLEETPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# cmake --install: libraries, headers and the executable, exported as find_package(fleetplan).
+include(cmake/Install.cmake)

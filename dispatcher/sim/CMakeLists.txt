@@ -1,8 +1,10 @@
-# dispatcher/sim: the discrete-event simulator, metrics and invariants.
+# dispatcher/sim: the discrete-event simulator (and the core live mode shares), metrics and
+# invariants.
 add_library(fleetplan_sim
   result.cc
   simulator.cc
   engine.cc
+  external.cc
   rounds.cc
   outcomes.cc
   metrics.cc

@@ -14,54 +14,74 @@ constexpr double kAtLocation = 1e-9;
 
 }  // namespace
 
-Engine::Engine(const Scenario& scenario, const SimulationOptions& options)
-    : scenario_(scenario), options_(options), policy_(make_policy(options.policy)) {
-  const int fleet = static_cast<int>(scenario.robots.size());
-  epsilon_ = scenario.auction.epsilon > 0 ? scenario.auction.epsilon : 1.0 / (fleet + 1);
+Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool external_execution)
+    : scenario_(scenario),
+      options_(options),
+      external_(external_execution),
+      policy_(make_policy(options.policy)) {
+  const int fleet = static_cast<int>(scenario_.robots.size());
+  epsilon_ = scenario_.auction.epsilon > 0 ? scenario_.auction.epsilon : 1.0 / (fleet + 1);
   robots_.resize(fleet);
-  for (int r = 0; r < fleet; ++r) robots_[r].position = scenario.robots[r].start;
   dirty_.assign(fleet, 0);
-  tasks_.resize(scenario.tasks.size());
-  for (int t = 0; t < static_cast<int>(scenario.tasks.size()); ++t) {
-    const ActionGraph& graph = scenario.tasks[t].graph;
-    const std::vector<int> order = graph.topological_order();  // throws on a cycle
-    const int base = static_cast<int>(actions_.size());
-    for (int a = 0; a < static_cast<int>(graph.actions.size()); ++a) {
-      ActionState state;
-      state.task = t;
-      state.index = a;
-      state.action = &graph.actions[a];
-      state.remaining = graph.actions[a].duration;
-      actions_.push_back(std::move(state));
-      tasks_[t].actions.push_back(base + a);
-    }
-    for (int rank = 0; rank < static_cast<int>(order.size()); ++rank) {
-      actions_[base + order[rank]].topo_rank = rank;
-    }
-    for (const auto& [pred, succ] : graph.edges) {
-      actions_[base + pred].successors.push_back(base + succ);
-      ++actions_[base + succ].preds_left;
-    }
-    // Binding groups: the member first in topological order stands for the group.
-    for (int a : order) {
-      ActionState& member = actions_[base + a];
-      const std::string& group = member.action->binding_group;
-      member.group_rep = base + a;
-      if (!group.empty()) {
-        for (int b : order) {
-          if (graph.actions[b].binding_group == group) {
-            member.group_rep = base + b;
-            break;
-          }
+  for (int r = 0; r < fleet; ++r) {
+    robots_[r].position = scenario_.robots[r].start;
+    index_robot(r);
+  }
+  for (int t = 0; t < static_cast<int>(scenario_.tasks.size()); ++t) index_task(t);
+  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+    push(scenario_.tasks[t].release, QueuedKind::kRelease, t, 0);
+  }
+  result_.policy = policy_->name();
+  result_.scenario = scenario_.name;
+}
+
+void Engine::index_task(int t) {
+  tasks_.resize(std::max<std::size_t>(tasks_.size(), t + 1));
+  const ActionGraph& graph = scenario_.tasks[t].graph;
+  const std::vector<int> order = graph.topological_order();  // throws on a cycle
+  const int base = static_cast<int>(actions_.size());
+  for (int a = 0; a < static_cast<int>(graph.actions.size()); ++a) {
+    ActionState state;
+    state.task = t;
+    state.index = a;
+    state.action = &graph.actions[a];
+    state.remaining = graph.actions[a].duration;
+    actions_.push_back(std::move(state));
+    tasks_[t].actions.push_back(base + a);
+  }
+  for (int rank = 0; rank < static_cast<int>(order.size()); ++rank) {
+    actions_[base + order[rank]].topo_rank = rank;
+  }
+  for (const auto& [pred, succ] : graph.edges) {
+    actions_[base + pred].successors.push_back(base + succ);
+    ++actions_[base + succ].preds_left;
+  }
+  // Binding groups: the member first in topological order stands for the group.
+  for (int a : order) {
+    ActionState& member = actions_[base + a];
+    const std::string& group = member.action->binding_group;
+    member.group_rep = base + a;
+    if (!group.empty()) {
+      for (int b : order) {
+        if (graph.actions[b].binding_group == group) {
+          member.group_rep = base + b;
+          break;
         }
       }
-      actions_[member.group_rep].group.push_back(base + a);
     }
-    tasks_[t].left = static_cast<int>(graph.actions.size());
+    actions_[member.group_rep].group.push_back(base + a);
   }
-  index_capabilities();
-  result_.policy = policy_->name();
-  result_.scenario = scenario.name;
+  for (int a : order) {
+    ActionState& rep = actions_[base + a];
+    for (int member : rep.group) {
+      const int id = capability_id(actions_[member].action->capability);
+      if (std::find(rep.capability_ids.begin(), rep.capability_ids.end(), id) ==
+          rep.capability_ids.end()) {
+        rep.capability_ids.push_back(id);
+      }
+    }
+  }
+  tasks_[t].left = static_cast<int>(graph.actions.size());
 }
 
 void Engine::push(double time, QueuedKind kind, int index, std::uint64_t token) {
@@ -69,60 +89,66 @@ void Engine::push(double time, QueuedKind kind, int index, std::uint64_t token) 
 }
 
 SimulationResult Engine::run() {
-  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
-    push(scenario_.tasks[t].release, QueuedKind::kRelease, t, 0);
-  }
   bool stopped = false;
   while (true) {
     if (queue_.empty()) {
       // Quiet fleet, free actions left: one more round; the run ends if nobody takes any.
       if (open_reps_.empty() || allocation_round() == 0) break;
-    } else {
-      const double time = queue_.top().time;
-      if (time > scenario_.time_limit) {
-        stopped = true;
-        now_ = scenario_.time_limit;
-        break;
-      }
-      now_ = time;
-      bool trigger = false;
-      while (!queue_.empty() && queue_.top().time == time) {
-        const QueuedEvent event = queue_.top();
-        queue_.pop();
-        switch (event.kind) {
-          case QueuedKind::kRelease:
-            release(event.index);
-            trigger = true;
-            break;
-          case QueuedKind::kArrive:
-            if (event.token == robots_[event.index].token) arrive(event.index);
-            break;
-          case QueuedKind::kFinish:
-            if (event.token == robots_[event.index].token) {
-              finish(event.index);
-              trigger = true;
-            }
-            break;
-        }
-      }
-      // Robots re-decide first, so that the round sees who is executing and who waits.
-      for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
-        if (dirty_[r]) {
-          dirty_[r] = 0;
-          advance(r);
-        }
-      }
-      if (trigger && !open_reps_.empty()) allocation_round();
-    }
-    for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
-      if (dirty_[r]) {
-        dirty_[r] = 0;
-        advance(r);
-      }
+      settle(false);
+    } else if (!process_batch()) {
+      stopped = true;
+      now_ = scenario_.time_limit;
+      break;
     }
   }
   finalize(stopped);
   return std::move(result_);
+}
+
+bool Engine::process_batch() {
+  const double time = queue_.top().time;
+  if (time > scenario_.time_limit) return false;
+  now_ = time;
+  bool trigger = false;
+  while (!queue_.empty() && queue_.top().time == time) {
+    const QueuedEvent event = queue_.top();
+    queue_.pop();
+    switch (event.kind) {
+      case QueuedKind::kRelease:
+        release(event.index);
+        trigger = true;
+        break;
+      case QueuedKind::kArrive:
+        if (event.token == robots_[event.index].token) arrive(event.index);
+        break;
+      case QueuedKind::kFinish:
+        if (event.token == robots_[event.index].token) {
+          finish(event.index);
+          trigger = true;
+        }
+        break;
+    }
+  }
+  settle(trigger);
+  return true;
+}
+
+// Robots re-decide first, so that the round sees who is executing and who waits; then once more
+// for what the round assigned.
+void Engine::settle(bool trigger) {
+  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+    if (dirty_[r]) {
+      dirty_[r] = 0;
+      advance(r);
+    }
+  }
+  if (trigger && !open_reps_.empty()) allocation_round();
+  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+    if (dirty_[r]) {
+      dirty_[r] = 0;
+      advance(r);
+    }
+  }
 }
 
 void Engine::release(int t) {
@@ -183,6 +209,7 @@ bool Engine::at_location(int r, int action) const {
 
 void Engine::advance(int r) {
   RobotRun& robot = robots_[r];
+  if (robot.state == RobotState::kFailed) return;
   int target = choose_target(robot);
   if (robot.state == RobotState::kExecuting) {
     // Only a ready emergency action interrupts execution (preemption), and only of a normal one.
@@ -229,7 +256,8 @@ void Engine::depart(int r, int action) {
   robot.arrive = now_ + distance / scenario_.robots[r].speed;
   open_segment(r, SegmentKind::kTravel, action);
   emit(EventKind::kDeparted, r, action, fmt::format("distance {:.3f}", distance));
-  push(robot.arrive, QueuedKind::kArrive, r, ++robot.token);
+  ++robot.token;
+  if (!external_) push(robot.arrive, QueuedKind::kArrive, r, robot.token);  // live: reported
 }
 
 void Engine::arrive(int r) {
@@ -258,7 +286,9 @@ void Engine::start(int r, int action) {
     emit(EventKind::kStarted, r, action);
   }
   open_segment(r, SegmentKind::kExecute, action);
-  push(now_ + state.remaining, QueuedKind::kFinish, r, ++robot.token);
+  ++robot.token;
+  if (!external_)
+    push(now_ + state.remaining, QueuedKind::kFinish, r, robot.token);  // live: reported
 }
 
 void Engine::pause(int r) {
@@ -298,7 +328,9 @@ void Engine::finish(int r) {
   }
   // A finished predecessor may let any robot start: everybody not executing re-decides.
   for (int other = 0; other < static_cast<int>(robots_.size()); ++other) {
-    if (robots_[other].state != RobotState::kExecuting) dirty_[other] = 1;
+    if (robots_[other].state != RobotState::kExecuting &&
+        robots_[other].state != RobotState::kFailed)
+      dirty_[other] = 1;
   }
 }
 

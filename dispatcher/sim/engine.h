@@ -1,13 +1,25 @@
-// The simulator's state and event loop (internal to sim/; the API is simulator.h).
+// The dispatcher's state and event loop, shared by the simulator and live mode (internal to
+// sim/ and live/; the APIs are sim/simulator.h and live/live_dispatcher.h).
+//
+// One core, two drivers. The simulator (simulate()) queues every release, arrival and finish
+// itself and runs the queue to the end. Live mode (external_execution) queues only the releases
+// of tasks a scenario file gave; robots report their arrivals, completions and failures, the
+// bridge drives the clock, and tasks and robots come and go. Allocation rounds, the agenda rules
+// and preemption are the same code in both (simulator.h lists the rules).
 //
 // engine.cc: the event loop, robot movement and execution, task bookkeeping.
 // rounds.cc: building a policy's RoundProblem from the fleet's state and applying its answer;
 //            the static "can anybody ever do this" check at release.
+// external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <queue>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dispatcher/model/scenario.h"
@@ -18,6 +30,10 @@
 namespace fleetplan::dispatcher::sim_detail {
 
 enum class ActionStatus { kPending, kOpen, kHeld, kDone, kImpossible };
+
+// ActionState points into the tasks' action vectors; live mode appends tasks, and a moved Task
+// keeps its vectors' buffers only if moving it cannot throw (then std::vector moves, not copies).
+static_assert(std::is_nothrow_move_constructible_v<Task>);
 
 struct ActionState {
   int task = 0;
@@ -86,12 +102,39 @@ struct QueuedEvent {
 
 class Engine {
  public:
-  Engine(const Scenario& scenario, const SimulationOptions& options);
-  SimulationResult run();
+  // external_execution: live mode (see the top of this file).
+  Engine(const Scenario& scenario, const SimulationOptions& options,
+         bool external_execution = false);
+  SimulationResult run();  // simulation: to the end of the queue
+
+  // Live mode (external.cc). Every input is at the current time; each runs the same
+  // re-decide / allocation round / re-decide step as a batch of simulated events.
+  double now() const { return now_; }
+  // Moves the clock forward (never back) and releases the queued tasks due by then.
+  void advance_to(double time);
+  int add_task(Task task);     // released now; returns its index
+  int add_robot(Robot robot);  // joins, or rejoins under a name that left; returns its index
+  void remove_robot(int robot, const std::string& reason);  // its actions go back on offer
+  void report_arrival(int robot);
+  void report_finished(int robot);                           // the action it executes is done
+  void report_failed(int robot, const std::string& reason);  // its current action
+  void report_position(int robot, const Point& point);
+  const Scenario& scenario() const { return scenario_; }
+  RobotState robot_state(int robot) const { return robots_[robot].state; }
+  int robot_target(int robot) const { return robots_[robot].target; }  // global action id or -1
+  const std::vector<Event>& events() const { return result_.events; }
+  const ActionState& action_state(int task, int index) const {
+    return actions_[tasks_[task].actions[index]];
+  }
+  const ActionState& action_state(int id) const { return actions_[id]; }
+  SimulationResult finish_run();  // outcomes and metrics so far
 
  private:
   // engine.cc
   void push(double time, QueuedKind kind, int index, std::uint64_t token);
+  void index_task(int task);
+  bool process_batch();  // the events at the queue's next time; false past the time limit
+  void settle(bool trigger);
   void release(int task);
   void arrive(int robot);
   void finish(int robot);
@@ -111,15 +154,23 @@ class Engine {
   bool ready(int action) const { return actions_[action].preds_left == 0; }
 
   // rounds.cc
-  void index_capabilities();
+  int capability_id(const std::string& name);
+  void index_robot(int robot);
+  void compute_offer(int rep, std::string* reason);
   void mark_impossible(int task);
+  void propagate_impossible(std::vector<std::pair<int, std::string>> work);
   bool can_ever_do(int robot, int rep) const;
   double bid_distance(int robot, int action) const;
   int allocation_round();  // returns the number of assignments made
   void assign(int robot, int rep);
 
-  const Scenario& scenario_;
+  // external.cc
+  void give_back(int robot, std::vector<int> reps, const std::string& reason);
+  void reoffer(int old_rep);
+
+  Scenario scenario_;  // own copy: live mode appends tasks and robots
   SimulationOptions options_;
+  bool external_ = false;
   std::unique_ptr<Policy> policy_;
   double epsilon_ = 0;
   double now_ = 0;
@@ -129,6 +180,7 @@ class Engine {
   std::vector<RobotRun> robots_;
   std::vector<TaskRun> tasks_;
   std::vector<std::string> capability_names_;
+  std::map<std::string, int> capability_ids_;
   std::vector<int> open_reps_;  // offered group representatives, in release order
   std::vector<char> dirty_;     // robots to re-decide after this batch
   SimulationResult result_;

@@ -18,35 +18,29 @@ constexpr double kReachSlack = 1e-9;
 
 }  // namespace
 
-void Engine::index_capabilities() {
-  std::map<std::string, int> ids;
-  auto id_of = [&](const std::string& name) {
-    auto [it, inserted] = ids.try_emplace(name, static_cast<int>(ids.size()));
-    if (inserted) capability_names_.push_back(name);
-    return it->second;
-  };
-  for (ActionState& state : actions_) {
-    for (int member : state.group) {
-      const int id = id_of(actions_[member].action->capability);
-      if (std::find(state.capability_ids.begin(), state.capability_ids.end(), id) ==
-          state.capability_ids.end()) {
-        state.capability_ids.push_back(id);
-      }
-    }
+// Capabilities get small ids as they first appear, in a task or on a robot (live mode adds both
+// while it runs); every robot keeps one suitability per id.
+int Engine::capability_id(const std::string& name) {
+  const auto [it, inserted] =
+      capability_ids_.try_emplace(name, static_cast<int>(capability_names_.size()));
+  if (inserted) {
+    capability_names_.push_back(name);
+    for (RobotRun& robot : robots_) robot.suitability.push_back(0.0);
   }
-  for (const Robot& robot : scenario_.robots) {
-    for (const auto& [name, c] : robot.capabilities) id_of(name);
-  }
-  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
-    robots_[r].suitability.assign(capability_names_.size(), 0.0);
-    for (const auto& [name, c] : scenario_.robots[r].capabilities) {
-      robots_[r].suitability[ids.at(name)] = c;
-    }
+  return it->second;
+}
+
+void Engine::index_robot(int r) {
+  robots_[r].suitability.assign(capability_names_.size(), 0.0);
+  for (const auto& [name, c] : scenario_.robots[r].capabilities) {
+    const int id = capability_id(name);
+    robots_[r].suitability[id] = c;
   }
 }
 
 bool Engine::can_ever_do(int r, int rep) const {
   const Robot& robot = scenario_.robots[r];
+  if (robots_[r].state == RobotState::kFailed) return false;
   for (int id : actions_[rep].capability_ids) {
     if (robots_[r].suitability[id] <= 0) return false;
   }
@@ -62,56 +56,66 @@ bool Engine::can_ever_do(int r, int rep) const {
   return true;
 }
 
-void Engine::mark_impossible(int t) {
-  std::vector<std::pair<int, std::string>> work;
+// Who can ever do the group `rep` stands for (rep.suitability); *reason says why nobody can.
+void Engine::compute_offer(int id, std::string* reason) {
   const int fleet = static_cast<int>(robots_.size());
-  for (int id : tasks_[t].actions) {
-    if (actions_[id].group_rep != id) continue;
-    ActionState& rep = actions_[id];
-    rep.suitability.assign(fleet, 0.0);
-    std::string reason;
-    for (int cap : rep.capability_ids) {
-      const bool anybody = std::any_of(robots_.begin(), robots_.end(), [&](const RobotRun& robot) {
-        return robot.suitability[cap] > 0;
-      });
-      if (!anybody) {
-        reason = fmt::format("no robot has capability {}", capability_names_[cap]);
-        break;
-      }
-    }
-    if (reason.empty()) {
-      bool capable = false;
-      bool ever = false;
-      bool reachable_mobile = false;
-      for (int r = 0; r < fleet; ++r) {
-        const bool has_all = std::all_of(rep.capability_ids.begin(), rep.capability_ids.end(),
-                                         [&](int cap) { return robots_[r].suitability[cap] > 0; });
-        if (!has_all) continue;
-        capable = true;
-        if (!scenario_.robots[r].is_fixed()) reachable_mobile = true;
-        if (can_ever_do(r, id)) {
-          ever = true;
-          rep.suitability[r] = robots_[r].suitability[rep.capability_ids[0]];
-        }
-      }
-      if (!capable) {
-        reason = fmt::format("no single robot can do every action of binding group {}",
-                             rep.action->binding_group);
-      } else if (!ever) {
-        reason = reachable_mobile ? "not connected on the road map to any capable robot"
-                                  : "out of reach of every capable fixed robot";
-      }
-    }
-    if (!reason.empty()) {
-      for (int member : rep.group) work.emplace_back(member, reason);
+  ActionState& rep = actions_[id];
+  rep.suitability.assign(fleet, 0.0);
+  reason->clear();
+  auto in_service = [&](int r) { return robots_[r].state != RobotState::kFailed; };
+  for (int cap : rep.capability_ids) {
+    bool anybody = false;
+    for (int r = 0; r < fleet; ++r)
+      anybody = anybody || (in_service(r) && robots_[r].suitability[cap] > 0);
+    if (!anybody) {
+      *reason = fmt::format("no robot has capability {}", capability_names_[cap]);
+      return;
     }
   }
-  // Whatever depends on an impossible action, or shares its binding group, is impossible too.
+  bool capable = false;
+  bool ever = false;
+  bool reachable_mobile = false;
+  for (int r = 0; r < fleet; ++r) {
+    if (!in_service(r)) continue;
+    const bool has_all = std::all_of(rep.capability_ids.begin(), rep.capability_ids.end(),
+                                     [&](int cap) { return robots_[r].suitability[cap] > 0; });
+    if (!has_all) continue;
+    capable = true;
+    if (!scenario_.robots[r].is_fixed()) reachable_mobile = true;
+    if (can_ever_do(r, id)) {
+      ever = true;
+      rep.suitability[r] = robots_[r].suitability[rep.capability_ids[0]];
+    }
+  }
+  if (!capable) {
+    *reason = fmt::format("no single robot can do every action of binding group {}",
+                          rep.action->binding_group);
+  } else if (!ever) {
+    *reason = reachable_mobile ? "not connected on the road map to any capable robot"
+                               : "out of reach of every capable fixed robot";
+  }
+}
+
+void Engine::mark_impossible(int t) {
+  std::vector<std::pair<int, std::string>> work;
+  for (int id : tasks_[t].actions) {
+    if (actions_[id].group_rep != id) continue;
+    std::string reason;
+    compute_offer(id, &reason);
+    if (!reason.empty()) {
+      for (int member : actions_[id].group) work.emplace_back(member, reason);
+    }
+  }
+  propagate_impossible(std::move(work));
+}
+
+// Whatever depends on an impossible action, or shares its binding group, is impossible too.
+void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work) {
   while (!work.empty()) {
     auto [id, reason] = std::move(work.back());
     work.pop_back();
     ActionState& state = actions_[id];
-    if (state.status == ActionStatus::kImpossible) continue;
+    if (state.status == ActionStatus::kImpossible || state.status == ActionStatus::kDone) continue;
     state.status = ActionStatus::kImpossible;
     state.reason = reason;
     emit(EventKind::kActionUnassignable, -1, id, reason);

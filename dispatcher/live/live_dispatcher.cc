@@ -1,0 +1,225 @@
+#include "dispatcher/live/live_dispatcher.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "dispatcher/sim/engine.h"
+
+namespace fleetplan::dispatcher {
+
+const char* to_string(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::kAssign:
+      return "assign";
+    case CommandKind::kGoto:
+      return "goto";
+    case CommandKind::kStart:
+      return "start";
+    case CommandKind::kPreempt:
+      return "preempt";
+    case CommandKind::kResume:
+      return "resume";
+    case CommandKind::kCancel:
+      return "cancel";
+    case CommandKind::kUnassignable:
+      return "unassignable";
+    case CommandKind::kTaskDone:
+      return "task_done";
+    case CommandKind::kDeadlineMissed:
+      return "deadline_missed";
+  }
+  return "?";
+}
+
+LiveError::LiveError(std::string field, const std::string& message)
+    : planner::InputError({}, field.empty() ? message : field + ": " + message),
+      field_(std::move(field)) {}
+
+LiveDispatcher::LiveDispatcher(const Scenario& fleet, const LiveOptions& options) {
+  SimulationOptions sim;
+  sim.policy = options.policy;
+  engine_ = std::make_unique<sim_detail::Engine>(fleet, sim, /*external_execution=*/true);
+  engine_->advance_to(0);  // tasks of the fleet file released at minute 0
+}
+
+LiveDispatcher::~LiveDispatcher() = default;
+
+double LiveDispatcher::now() const {
+  return engine_->now();
+}
+
+const Scenario& LiveDispatcher::scenario() const {
+  return engine_->scenario();
+}
+
+void LiveDispatcher::advance_to(double minute) {
+  if (finished_) throw LiveError("", "the session has ended");
+  if (minute < now()) {
+    throw LiveError("time",
+                    fmt::format("the clock cannot go back (now {}, got {})", now(), minute));
+  }
+  engine_->advance_to(minute);
+}
+
+void LiveDispatcher::release_task(Task task) {
+  if (finished_) throw LiveError("", "the session has ended");
+  for (const Task& known : scenario().tasks) {
+    if (known.id == task.id) throw LiveError("task.id", "task " + task.id + " was released before");
+  }
+  try {
+    task.graph.validate();
+  } catch (const std::invalid_argument& e) {
+    throw LiveError("task.actions", e.what());
+  }
+  engine_->add_task(std::move(task));
+}
+
+void LiveDispatcher::robot_joined(Robot robot) {
+  if (finished_) throw LiveError("", "the session has ended");
+  if (robot.capabilities.empty()) throw LiveError("robot.capabilities", "a robot needs one");
+  try {
+    engine_->add_robot(std::move(robot));
+  } catch (const std::invalid_argument& e) {
+    throw LiveError("robot.name", e.what());
+  }
+}
+
+int LiveDispatcher::robot_index(const std::string& name) const {
+  const auto& robots = scenario().robots;
+  for (int r = 0; r < static_cast<int>(robots.size()); ++r) {
+    if (robots[r].name != name) continue;
+    if (engine_->robot_state(r) == RobotState::kFailed) {
+      throw LiveError("robot", "robot " + name + " has left the fleet");
+    }
+    return r;
+  }
+  throw LiveError("robot", "unknown robot '" + name + "'");
+}
+
+void LiveDispatcher::check_current(int r, const std::string& task,
+                                   const std::string& action) const {
+  const int target = engine_->robot_target(r);
+  if (target < 0) {
+    throw LiveError("robot", "robot " + scenario().robots[r].name + " holds no current action");
+  }
+  const sim_detail::ActionState& state = engine_->action_state(target);
+  const std::string& task_id = scenario().tasks[state.task].id;
+  if (!task.empty() && task != task_id) {
+    throw LiveError("task", fmt::format("robot {} works on task {}, not {}",
+                                        scenario().robots[r].name, task_id, task));
+  }
+  if (!action.empty() && action != state.action->name) {
+    throw LiveError("action", fmt::format("robot {} works on action {}, not {}",
+                                          scenario().robots[r].name, state.action->name, action));
+  }
+}
+
+void LiveDispatcher::robot_left(const std::string& robot, const std::string& reason) {
+  engine_->remove_robot(robot_index(robot), reason);
+}
+
+void LiveDispatcher::arrived(const std::string& robot) {
+  const int r = robot_index(robot);
+  try {
+    engine_->report_arrival(r);
+  } catch (const std::invalid_argument& e) {
+    throw LiveError("robot", e.what());
+  }
+}
+
+void LiveDispatcher::finished(const std::string& robot, const std::string& task,
+                              const std::string& action) {
+  const int r = robot_index(robot);
+  check_current(r, task, action);
+  try {
+    engine_->report_finished(r);
+  } catch (const std::invalid_argument& e) {
+    throw LiveError("robot", e.what());
+  }
+}
+
+void LiveDispatcher::failed(const std::string& robot, const std::string& reason,
+                            const std::string& task, const std::string& action) {
+  const int r = robot_index(robot);
+  check_current(r, task, action);
+  try {
+    engine_->report_failed(r, reason.empty() ? "failed" : reason);
+  } catch (const std::invalid_argument& e) {
+    throw LiveError("robot", e.what());
+  }
+}
+
+void LiveDispatcher::position(const std::string& robot, const Point& point) {
+  engine_->report_position(robot_index(robot), point);
+}
+
+std::vector<Command> LiveDispatcher::take_commands() {
+  const auto& events = engine_->events();
+  const Scenario& s = scenario();
+  std::vector<Command> commands;
+  for (; next_event_ < events.size(); ++next_event_) {
+    const Event& event = events[next_event_];
+    Command c;
+    switch (event.kind) {
+      case EventKind::kAssigned:
+        c.kind = CommandKind::kAssign;
+        break;
+      case EventKind::kDeparted:
+        c.kind = CommandKind::kGoto;
+        break;
+      case EventKind::kStarted:
+        c.kind = CommandKind::kStart;
+        break;
+      case EventKind::kPreempted:
+        c.kind = CommandKind::kPreempt;
+        break;
+      case EventKind::kResumed:
+        c.kind = CommandKind::kResume;
+        break;
+      case EventKind::kUnassigned:
+        c.kind = CommandKind::kCancel;
+        break;
+      case EventKind::kActionUnassignable:
+        c.kind = CommandKind::kUnassignable;
+        break;
+      case EventKind::kTaskCompleted:
+        c.kind = CommandKind::kTaskDone;
+        break;
+      case EventKind::kDeadlineMissed:
+        c.kind = CommandKind::kDeadlineMissed;
+        break;
+      default:
+        continue;  // rounds, arrivals, completions: the bridge knows or does not need them
+    }
+    c.time = event.time;
+    c.robot = event.robot;
+    c.task = event.task;
+    c.action = event.action;
+    if (c.kind == CommandKind::kCancel || c.kind == CommandKind::kUnassignable ||
+        c.kind == CommandKind::kDeadlineMissed) {
+      c.reason = event.detail;
+    }
+    for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) {
+      if (s.tasks[t].id != event.task) continue;
+      c.emergency = s.tasks[t].is_emergency();
+      const auto& actions = s.tasks[t].graph.actions;
+      for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
+        if (actions[a].name != event.action) continue;
+        c.capability = actions[a].capability;
+        c.at = actions[a].location;
+        c.duration = actions[a].duration;
+        c.remaining = engine_->action_state(t, a).remaining;
+      }
+    }
+    commands.push_back(std::move(c));
+  }
+  return commands;
+}
+
+SimulationResult LiveDispatcher::finish() {
+  finished_ = true;
+  return engine_->finish_run();
+}
+
+}  // namespace fleetplan::dispatcher

@@ -1,0 +1,186 @@
+// The inputs of live mode: the clock, new tasks, robots joining and leaving, and what robots
+// report (arrival, completion, failure, position). Each input ends with the same step as a
+// batch of simulated events (settle), so rounds and agendas follow the simulator's rules.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dispatcher/sim/engine.h"
+
+namespace fleetplan::dispatcher::sim_detail {
+
+void Engine::advance_to(double time) {
+  while (!queue_.empty() && queue_.top().time <= time) process_batch();
+  now_ = std::max(now_, time);
+}
+
+int Engine::add_task(Task task) {
+  task.release = now_;
+  scenario_.tasks.push_back(std::move(task));
+  const int t = static_cast<int>(scenario_.tasks.size()) - 1;
+  index_task(t);
+  release(t);
+  settle(true);
+  return t;
+}
+
+int Engine::add_robot(Robot robot) {
+  int r = -1;
+  for (int i = 0; i < static_cast<int>(robots_.size()); ++i) {
+    if (scenario_.robots[i].name == robot.name) r = i;
+  }
+  if (r >= 0 && robots_[r].state != RobotState::kFailed) {
+    throw std::invalid_argument("robot " + robot.name + " is already in the fleet");
+  }
+  if (r < 0) {
+    scenario_.robots.push_back(std::move(robot));
+    robots_.emplace_back();
+    dirty_.push_back(0);
+    r = static_cast<int>(robots_.size()) - 1;
+  } else {
+    scenario_.robots[r] = std::move(robot);
+    robots_[r] = RobotRun{};
+  }
+  robots_[r].position = scenario_.robots[r].start;
+  robots_[r].state = RobotState::kIdle;
+  index_robot(r);
+  // The new robot may be able to do what is on offer, and what nobody could do so far.
+  for (int id : open_reps_) {
+    ActionState& rep = actions_[id];
+    if (rep.status != ActionStatus::kOpen) continue;
+    rep.suitability.resize(robots_.size(), 0.0);
+    rep.suitability[r] = can_ever_do(r, id) ? robots_[r].suitability[rep.capability_ids[0]] : 0.0;
+  }
+  settle(true);
+  return r;
+}
+
+void Engine::remove_robot(int r, const std::string& reason) {
+  RobotRun& robot = robots_[r];
+  if (robot.state == RobotState::kFailed) return;
+  std::vector<int> reps;
+  for (int id : robot.agenda) {
+    if (std::find(reps.begin(), reps.end(), actions_[id].group_rep) == reps.end()) {
+      reps.push_back(actions_[id].group_rep);
+    }
+  }
+  give_back(r, reps, reason);
+  robots_[r].state = RobotState::kFailed;
+  dirty_[r] = 0;
+  // Whatever only this robot could do becomes impossible; the rest is on offer again.
+  std::vector<std::pair<int, std::string>> work;
+  for (int id : open_reps_) {
+    if (actions_[id].status != ActionStatus::kOpen) continue;
+    std::string why;
+    compute_offer(id, &why);
+    if (!why.empty()) {
+      for (int member : actions_[id].group) work.emplace_back(member, why);
+    }
+  }
+  propagate_impossible(std::move(work));
+  settle(true);
+}
+
+void Engine::report_arrival(int r) {
+  if (robots_[r].state != RobotState::kTravelling) {
+    throw std::invalid_argument(fmt::format("robot {} is not travelling (it is {})",
+                                            scenario_.robots[r].name, to_string(robots_[r].state)));
+  }
+  arrive(r);
+  settle(false);
+}
+
+void Engine::report_finished(int r) {
+  if (robots_[r].state != RobotState::kExecuting) {
+    throw std::invalid_argument(fmt::format("robot {} is not executing an action (it is {})",
+                                            scenario_.robots[r].name, to_string(robots_[r].state)));
+  }
+  finish(r);
+  settle(true);
+}
+
+void Engine::report_failed(int r, const std::string& reason) {
+  const RobotRun& robot = robots_[r];
+  if (robot.target < 0 || robot.state == RobotState::kFailed) {
+    throw std::invalid_argument(
+        fmt::format("robot {} has no current action", scenario_.robots[r].name));
+  }
+  give_back(r, {actions_[robot.target].group_rep}, reason);
+  settle(true);
+}
+
+void Engine::report_position(int r, const Point& point) {
+  RobotRun& robot = robots_[r];
+  if (scenario_.robots[r].is_fixed()) return;  // a fixed robot acts from where it stands
+  if (robot.state == RobotState::kTravelling) {
+    // The trip goes on from here: bids measure from the reported point.
+    const double left = euclidean(point, robot.destination.point);
+    robot.position = Location{"", point, -1};
+    robot.depart = now_;
+    robot.arrive = now_ + left / scenario_.robots[r].speed;
+  } else if (robot.state == RobotState::kIdle) {
+    robot.position = Location{"", point, -1};
+  }
+}
+
+// The robot gives back the binding groups `reps` stand for: the actions not done go back on
+// offer (whoever takes them starts them afresh), each with a cancel event.
+void Engine::give_back(int r, std::vector<int> reps, const std::string& reason) {
+  RobotRun& robot = robots_[r];
+  for (int rep : reps) {
+    for (int member : actions_[rep].group) {
+      ActionState& state = actions_[member];
+      if (state.status != ActionStatus::kHeld || state.robot != r) continue;
+      if (robot.target == member) {
+        if (robot.state == RobotState::kTravelling) robot.position = current_location(r);
+        close_segment(r);
+        ++robot.token;  // cancels a scheduled arrival or finish
+        robot.state = RobotState::kIdle;
+        robot.target = -1;
+      }
+      state.status = ActionStatus::kOpen;
+      state.robot = -1;
+      state.remaining = state.action->duration;
+      state.started = false;
+      robot.agenda.erase(std::find(robot.agenda.begin(), robot.agenda.end(), member));
+      emit(EventKind::kUnassigned, r, member, reason);
+    }
+    reoffer(rep);
+  }
+  dirty_[r] = 1;
+}
+
+// A group whose first actions are done is offered as its first action not done yet.
+void Engine::reoffer(int old_rep) {
+  std::vector<int> left;
+  for (int member : actions_[old_rep].group) {
+    if (actions_[member].status != ActionStatus::kDone) left.push_back(member);
+  }
+  if (left.empty()) return;
+  const int rep = left.front();
+  if (rep != old_rep) {
+    actions_[old_rep].group.clear();
+    actions_[rep].group = left;
+    actions_[rep].capability_ids = actions_[old_rep].capability_ids;
+    for (int member : left) actions_[member].group_rep = rep;
+  }
+  std::string why;
+  compute_offer(rep, &why);
+  if (!why.empty()) {
+    std::vector<std::pair<int, std::string>> work;
+    for (int member : left) work.emplace_back(member, why);
+    propagate_impossible(std::move(work));
+    return;
+  }
+  if (std::find(open_reps_.begin(), open_reps_.end(), rep) == open_reps_.end()) {
+    open_reps_.push_back(rep);
+  }
+}
+
+SimulationResult Engine::finish_run() {
+  finalize(false);
+  return result_;
+}
+
+}  // namespace fleetplan::dispatcher::sim_detail

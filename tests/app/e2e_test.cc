@@ -1,0 +1,199 @@
+// End to end: `fleetplan run` and `fleetplan demo` - the built executable plans the bundled PDDL
+// tasks and dispatches them. Checks who does what and the waiting totals of the policies, that
+// the PDDL-planned experiments dispatch exactly like their hand-written action graphs
+// (problems/dispatch/), and that an unsolvable task is reported while the rest carries on.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kRoot = FLEETPLAN_SOURCE_DIR;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path temp_dir() {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) /
+      ("fleetplan-e2e-" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+CliRun fleetplan(const std::string& args) {
+  const fs::path dir = temp_dir();
+  const std::string command = std::string("'") + FLEETPLAN_BINARY + "' " + args + " >'" +
+                              (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = slurp(dir / "stdout");
+  run.err = slurp(dir / "stderr");
+  return run;
+}
+
+nlohmann::json run_json(const std::string& args) {
+  const CliRun run = fleetplan(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return nlohmann::json::parse(run.out);
+}
+
+const nlohmann::json& policy(const nlohmann::json& report, const std::string& name) {
+  for (const auto& p : report["policies"]) {
+    if (p["policy"] == name) return p;
+  }
+  throw std::runtime_error("no policy " + name + " in the report");
+}
+
+// Who did `action` of `task` under the policy.
+std::string robot_of(const nlohmann::json& run, const std::string& task,
+                     const std::string& action) {
+  for (const auto& t : run["tasks"]) {
+    if (t["id"] != task) continue;
+    for (const auto& a : t["actions"]) {
+      if (a["action"] == action) return a["robot"].get<std::string>();
+    }
+  }
+  return "<no such action>";
+}
+
+TEST(EndToEndTest, Experiment2PlannedFromPddl) {
+  const auto report = run_json("run '" + kRoot + "/problems/e2e/paper-exp2-pddl.yaml' --json");
+  const auto& planning = report["planning"];
+  EXPECT_EQ(planning["failed"], 0);
+  ASSERT_EQ(planning["tasks"].size(), 10u);
+  for (const auto& t : planning["tasks"]) {
+    EXPECT_TRUE(t["ok"].get<bool>()) << t["id"];
+    EXPECT_GE(t["planning_seconds"].get<double>(), 0.0);
+  }
+
+  const auto& auction = policy(report, "auction");
+  const auto& greedy = policy(report, "greedy");
+  EXPECT_NEAR(auction["total_wait"].get<double>(), 5.98, 0.01);
+  EXPECT_NEAR(greedy["total_wait"].get<double>(), 32.40, 0.01);
+  EXPECT_NEAR(auction["makespan"].get<double>(), 56.71, 0.01);
+  EXPECT_NEAR(greedy["makespan"].get<double>(), 58.40, 0.01);
+  EXPECT_NEAR(report["comparison"]["wait_change_auction_vs_greedy_percent"].get<double>(), -81.5,
+              0.1);
+  EXPECT_EQ(auction["tasks_done"], 10);
+  EXPECT_EQ(greedy["tasks_done"], 10);
+
+  // Who does what: the arms pick where they reach; only the Fetch reaches tasks 3 and 5.
+  EXPECT_EQ(robot_of(auction, "1", "pick"), "ur5_1");
+  EXPECT_EQ(robot_of(auction, "8", "pick"), "ur5_2");
+  EXPECT_EQ(robot_of(auction, "3", "pick"), "fetch");
+  EXPECT_EQ(robot_of(auction, "5", "pick"), "fetch");
+  EXPECT_EQ(robot_of(auction, "1", "carry"), "turtlebot1");
+  EXPECT_EQ(robot_of(auction, "8", "carry"), "turtlebot1");
+  EXPECT_EQ(robot_of(auction, "7", "goto"), "turtlebot2");
+  EXPECT_EQ(robot_of(auction, "5", "stow"), "turtlebot2");
+  EXPECT_EQ(robot_of(greedy, "8", "carry"), "fetch");
+  EXPECT_EQ(robot_of(greedy, "5", "stow"), "turtlebot1");
+  EXPECT_EQ(robot_of(greedy, "9", "inspect"), "turtlebot1");
+}
+
+// Planned from PDDL, the experiments dispatch exactly like their hand-written action graphs.
+TEST(EndToEndTest, PlannedGraphsDispatchLikeTheHandWrittenOnes) {
+  for (const std::string exp : {"exp1", "exp2"}) {
+    const auto planned =
+        run_json("run '" + kRoot + "/problems/e2e/paper-" + exp + "-pddl.yaml' --json");
+    const auto written = run_json("compare '" + kRoot + "/problems/dispatch/paper-" + exp +
+                                  ".yaml' --json --no-gantt");
+    for (const std::string p : {"auction", "greedy", "optimal-round"}) {
+      SCOPED_TRACE(exp + " " + p);
+      EXPECT_DOUBLE_EQ(policy(planned, p)["total_wait"].get<double>(),
+                       policy(written, p)["total_wait"].get<double>());
+      EXPECT_DOUBLE_EQ(policy(planned, p)["makespan"].get<double>(),
+                       policy(written, p)["makespan"].get<double>());
+      EXPECT_DOUBLE_EQ(policy(planned, p)["total_travel"].get<double>(),
+                       policy(written, p)["total_travel"].get<double>());
+    }
+  }
+}
+
+TEST(EndToEndTest, Experiment1TheWaitingTurtleBotServesTheEmergency) {
+  const auto report = run_json("run '" + kRoot + "/problems/e2e/paper-exp1-pddl.yaml' --json");
+  const auto& auction = policy(report, "auction");
+  const auto& greedy = policy(report, "greedy");
+  // The paper: greedy sends TurtleBot #2, the auction the waiting TurtleBot #1 ...
+  EXPECT_EQ(robot_of(greedy, "2", "drive"), "turtlebot2");
+  EXPECT_EQ(robot_of(auction, "2", "drive"), "turtlebot1");
+  // ... which comes back and finishes task 1: drive and deliver are one binding group.
+  EXPECT_EQ(robot_of(auction, "1", "drive"), "turtlebot1");
+  EXPECT_EQ(robot_of(auction, "1", "deliver"), "turtlebot1");
+  EXPECT_EQ(robot_of(auction, "1", "load"), "ur5_1");
+  EXPECT_NEAR(auction["total_wait"].get<double>(), 1.00, 0.01);
+  EXPECT_NEAR(greedy["total_wait"].get<double>(), 1.71, 0.01);
+  EXPECT_LT(auction["emergency_response"].get<double>(),
+            greedy["emergency_response"].get<double>());
+}
+
+TEST(EndToEndTest, DemoPrintsTheComparisonAndWritesTheGanttCharts) {
+  const fs::path out = temp_dir() / "demo-out";
+  const CliRun run = fleetplan("demo --output-dir '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("planning: 10 task(s) from PDDL"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("total waiting time, auction against greedy: -81.5%"), std::string::npos);
+  EXPECT_NE(run.out.find("planning: 2 task(s) from PDDL"), std::string::npos);
+  for (const char* svg : {"fleetplan-demo.svg", "fleetplan-demo-exp1.svg"}) {
+    const std::string text = slurp(out / svg);
+    EXPECT_NE(text.find("<svg"), std::string::npos) << svg;
+    EXPECT_NE(text.find("greedy"), std::string::npos) << svg;  // one chart per policy
+  }
+}
+
+TEST(EndToEndTest, UnsolvableTaskIsReportedAndTheRestCarriesOn) {
+  const fs::path scenario = temp_dir() / "unsolvable.yaml";
+  std::ofstream(scenario) << "pddl:\n  domain: " << kRoot << "/domains/service/domain.pddl\n"
+                          << "  actions: {goto: {capability: move}, carry: {capability: move}}\n"
+                          << "  objects: 'mobile_1 - mobile crate - item a b - location'\n"
+                          << "locations: {a: [1, 0], b: [2, 0]}\n"
+                          << "robots:\n  - {name: bot, capabilities: {move: 1}, position: [0, 0]}\n"
+                          << "tasks:\n"
+                          << "  - {id: go, release: 0, goal: '(visited a)'}\n"
+                          << "  - {id: never, release: 1, goal: '(delivered crate b)'}\n"
+                          << "  - {id: later, release: 2, goal: '(visited b)'}\n";
+  const CliRun table = fleetplan("run '" + scenario.string() + "' --policy auction");
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("NOT PLANNED: unsolvable"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("task never not planned (unsolvable)"), std::string::npos) << table.out;
+
+  const auto report = run_json("run '" + scenario.string() + "' --policy auction --json");
+  EXPECT_EQ(report["planning"]["failed"], 1);
+  ASSERT_EQ(report["policies"].size(), 1u);
+  const auto& auction = report["policies"][0];
+  EXPECT_EQ(auction["tasks_done"], 2);
+  EXPECT_EQ(auction["tasks_total"], 2);
+  EXPECT_EQ(robot_of(auction, "later", "goto"), "bot");
+}
+
+TEST(EndToEndTest, ScenarioErrorsExitWithInputError) {
+  const CliRun run = fleetplan("run '" + kRoot + "/problems/dispatch/no-such-file.yaml'");
+  EXPECT_EQ(run.exit_code, 2);
+  const CliRun policy_error =
+      fleetplan("run '" + kRoot + "/problems/e2e/paper-exp1-pddl.yaml' --policy fastest");
+  EXPECT_EQ(policy_error.exit_code, 2);
+  EXPECT_NE(policy_error.err.find("unknown policy"), std::string::npos);
+}
+
+}  // namespace

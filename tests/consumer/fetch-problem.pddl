@@ -1,0 +1,5 @@
+(define (problem fetch-can)
+  (:domain fetch)
+  (:objects dock shelf bench - place can - item)
+  (:init (robot-at dock) (at can shelf) (hand-free))
+  (:goal (at can bench)))

@@ -1,0 +1,131 @@
+// The JSON-lines protocol in process: commands as JSON, error replies that name the field, and
+// a session that carries on after a bad line.
+#include "dispatcher/live/protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace fleetplan::dispatcher {
+namespace {
+
+const char* kFleet = R"(
+locations:
+  dock: [0, 0]
+  shelf: [3, 4]
+robots:
+  - {name: tb, capabilities: {move: 1}, position: dock, speed: 5}
+)";
+
+nlohmann::json single(const std::vector<std::string>& out) {
+  EXPECT_EQ(out.size(), 1u);
+  return out.empty() ? nlohmann::json() : nlohmann::json::parse(out.front());
+}
+
+class ProtocolTest : public ::testing::Test {
+ protected:
+  LiveSession session{read_fleet(kFleet, "fleet.yaml"), LiveOptions{}};
+};
+
+TEST_F(ProtocolTest, ATaskWithNamedPlacesIsAssignedAndDriven) {
+  const auto out = session.handle_line(
+      R"({"event":"task","time":2,"task":{"id":"t","actions":[{"capability":"move","at":"shelf","duration":1}]}})");
+  ASSERT_EQ(out.size(), 2u);
+  const auto assign = nlohmann::json::parse(out[0]);
+  EXPECT_EQ(assign["command"], "assign");
+  EXPECT_EQ(assign["robot"], "tb");
+  EXPECT_EQ(assign["place"], "shelf");
+  EXPECT_EQ(assign["at"], nlohmann::json::array({3.0, 4.0}));
+  EXPECT_DOUBLE_EQ(assign["time"].get<double>(), 2.0);
+  EXPECT_EQ(nlohmann::json::parse(out[1])["command"], "goto");
+  EXPECT_EQ(single(session.handle_line(R"({"event":"arrived","time":3,"robot":"tb"})"))["command"],
+            "start");
+  EXPECT_EQ(single(session.handle_line(R"({"event":"finished","time":4,"robot":"tb"})"))["command"],
+            "task_done");
+  const auto summary = nlohmann::json::parse(session.summary());
+  EXPECT_EQ(summary["tasks_done"], 1);
+}
+
+TEST_F(ProtocolTest, BadLinesGetAnErrorNamingTheFieldAndTheSessionGoesOn) {
+  struct Case {
+    const char* line;
+    const char* field;
+  };
+  const Case cases[] = {
+      {R"({"event":"tick"})", "time"},
+      {R"({"event":"tick","time":"soon"})", "time"},
+      {R"({"time":1})", "event"},
+      {R"({"event":"teleport"})", "event"},
+      {R"({"event":"arrived","robot":"r2d2"})", "robot"},
+      {R"({"event":"finished","robot":"tb"})", "robot"},
+      {R"({"event":"task","task":{"id":"x","actions":[{"capability":"move","duration":1}]}})",
+       "task.actions[0].at"},
+      {R"({"event":"task","task":{"id":"x","actions":[{"capability":"move","at":"moon","duration":1}]}})",
+       "task.actions[0].at"},
+      {R"({"event":"robot_joined","robot":{"name":"r","capabilities":{"move":2},"position":[0,0]}})",
+       "robot.capabilities.move"},
+      {R"({"event":"position","robot":"tb","position":[1]})", "position"},
+      {R"({"event":"tick","time":1,"colour":"red"})", "colour"},
+      {R"({"event": "tick", "time": 1)", ""},
+      {R"([1, 2])", ""},
+  };
+  for (const Case& c : cases) {
+    const auto reply = single(session.handle_line(c.line));
+    EXPECT_EQ(reply["command"], "error") << c.line;
+    EXPECT_EQ(reply["field"], c.field) << c.line << " -> " << reply.dump();
+    EXPECT_FALSE(reply["message"].get<std::string>().empty());
+  }
+  EXPECT_TRUE(session.handle_line("").empty());
+  EXPECT_TRUE(session.handle_line("# a comment").empty());
+  // Still serving.
+  const auto out = session.handle_line(
+      R"({"event":"task","task":{"id":"t","actions":[{"capability":"move","at":[1,1],"duration":1}]}})");
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(out[0])["command"], "assign");
+}
+
+TEST_F(ProtocolTest, TheClockNeverGoesBack) {
+  session.handle_line(R"({"event":"tick","time":5})");
+  const auto reply = single(session.handle_line(R"({"event":"tick","time":4})"));
+  EXPECT_EQ(reply["field"], "time");
+  EXPECT_DOUBLE_EQ(reply["time"].get<double>(), 5.0);
+}
+
+TEST_F(ProtocolTest, EndStopsTheSession) {
+  EXPECT_TRUE(session.handle_line(R"({"event":"end"})").empty());
+  EXPECT_TRUE(session.ended());
+}
+
+}  // namespace
+}  // namespace fleetplan::dispatcher
+
+namespace fleetplan::dispatcher {
+namespace {
+
+// A planning scenario as the fleet: its PDDL tasks are planned before the session starts and
+// released on the clock; a live task may then be a PDDL problem (planned on arrival).
+TEST(ProtocolPddlTest, TasksGivenAsPddlProblemsArePlannedAndDispatched) {
+  const std::string file = std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/paper-exp1-pddl.yaml";
+  LiveSession session(read_fleet_file(file), LiveOptions{});
+  int assigns = 0;
+  for (const std::string& line : session.handle_line(R"({"event":"tick","time":0})")) {
+    if (nlohmann::json::parse(line)["command"] == "assign") ++assigns;
+  }
+  EXPECT_GE(assigns, 2);  // task 1: a TurtleBot (its binding group) and UR5 #1
+  const auto out = session.handle_line(
+      R"({"event":"task","task":{"id":"3","priority":"emergency","problem":"paper-exp1/task2-errand.pddl"}})");
+  ASSERT_FALSE(out.empty());
+  const auto assign = nlohmann::json::parse(out.front());
+  EXPECT_EQ(assign["command"], "assign") << assign.dump();
+  EXPECT_EQ(assign["task"], "3");
+  EXPECT_EQ(assign["emergency"], true);
+  const auto missing = single(session.handle_line(
+      R"({"event":"task","task":{"id":"4","problem":"paper-exp1/no-such-task.pddl"}})"));
+  EXPECT_EQ(missing["command"], "error");
+  EXPECT_EQ(missing["field"], "task.problem");
+}
+
+}  // namespace
+}  // namespace fleetplan::dispatcher
