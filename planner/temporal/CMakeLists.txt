@@ -4,6 +4,8 @@ add_library(fleetplan_temporal
   ground_temporal.cc
   stn.cc
   search_node.cc
+  temporal_files.cc
+  reschedule.cc
   temporal_plan.cc
   temporal_search.cc
   temporal_validator.cc

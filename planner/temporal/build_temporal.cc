@@ -226,6 +226,46 @@ void build_timed_literal(const ast::TimedInitialLiteral& til, LiftedTemporalTask
   out.timed_literals.push_back(std::move(literal));
 }
 
+// Conjuncts of an over-all condition that no effect can change: atoms of static predicates,
+// equalities, and their negations.
+void static_conjuncts(const Formula& f, const std::vector<bool>& is_fluent,
+                      std::vector<Formula>& out) {
+  if (f.kind == Formula::Kind::kAnd) {
+    for (const Formula& child : f.children) static_conjuncts(child, is_fluent, out);
+    return;
+  }
+  const Formula& body = f.kind == Formula::Kind::kNot ? f.children.front() : f;
+  const bool is_static = body.kind == Formula::Kind::kEquals ||
+                         (body.kind == Formula::Kind::kAtom && !is_fluent[body.atom.predicate]);
+  if (is_static) out.push_back(f);
+}
+
+// A static over-all condition holds at the start exactly when it holds over the interval, so it
+// joins the start snap's precondition too. Without it the grounder instantiates the start (and
+// its running-* atom) for every argument combination the at-start conditions allow: in Sokoban,
+// whose adjacency (MOVE-DIR) sits only in over-all conditions, that is every triple of cells.
+void add_static_invariants_to_starts(LiftedTemporalTask& out) {
+  LiftedTask& task = out.task;
+  std::vector<bool> is_fluent(task.predicates.size(), false);
+  for (std::size_t p = 0; p < task.predicates.size(); ++p) {
+    is_fluent[p] = task.predicates[p].is_derived;  // axioms change them
+  }
+  for (const Action& action : task.actions) {
+    for (const Effect& e : action.effects) is_fluent[e.atom.predicate] = true;
+  }
+  for (const DurativeSchema& schema : out.durative) {
+    std::vector<Formula> extra;
+    static_conjuncts(schema.over_all, is_fluent, extra);
+    if (extra.empty()) continue;
+    Formula& pre = task.actions[schema.start_action].precondition;
+    Formula conjunction;
+    conjunction.kind = Formula::Kind::kAnd;
+    conjunction.children.push_back(std::move(pre));
+    for (Formula& f : extra) conjunction.children.push_back(std::move(f));
+    pre = std::move(conjunction);
+  }
+}
+
 }  // namespace
 
 LiftedTemporalTask build_temporal_task(const ast::Domain& domain, const ast::Problem& problem,
@@ -253,6 +293,7 @@ LiftedTemporalTask build_temporal_task(const ast::Domain& domain, const ast::Pro
   }
   pddl::build_problem(untimed, context);
   for (const auto* til : timed) build_timed_literal(*til, out, context);
+  add_static_invariants_to_starts(out);
   out.task.index_objects_by_type();
   return out;
 }
