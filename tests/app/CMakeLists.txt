@@ -7,3 +7,6 @@ fleetplan_add_test(app_e2e_test SOURCES e2e_test.cc LIBS nlohmann_json::nlohmann
 add_dependencies(app_e2e_test fleetplan)
 fleetplan_add_test(app_temporal_test SOURCES temporal_cli_test.cc)
 add_dependencies(app_temporal_test fleetplan)
+fleetplan_add_test(app_planner_test
+  SOURCES planner_cli_test.cc)
+add_dependencies(app_planner_test fleetplan)
