@@ -4,8 +4,11 @@
 
 namespace fleetplan::planner {
 
-LandmarkCountHeuristic::LandmarkCountHeuristic(const GroundTask& task, CostType cost_type)
+LandmarkCountHeuristic::LandmarkCountHeuristic(const GroundTask& task, CostType cost_type,
+                                               bool preferred_operators, bool reasonable_orderings)
     : task_(&task),
+      preferred_operators_(preferred_operators),
+      reasonable_orderings_(reasonable_orderings),
       graph_(task, LandmarkGraphOptions{cost_type}),
       words_(std::max(1, words_for_facts(graph_.size()))),
       scratch_(words_) {}
@@ -32,17 +35,51 @@ void LandmarkCountHeuristic::notify_transition(int parent_id, OperatorId, const 
                                                int child_id) {
   if (!has_past(parent_id)) return;  // the parent was never notified (should not happen)
   std::copy_n(past(parent_id), words_, scratch_.begin());
-  for (int i = 0; i < graph_.size(); ++i) {
-    if (child.test(graph_.landmarks()[i].fact)) set_bit(scratch_, i);
-  }
+  accept_true_landmarks(child);
   const bool seen = has_past(child_id);
   StateWord* bits = past(child_id);  // may reallocate: copy from scratch_ only
   for (int w = 0; w < words_; ++w) bits[w] = seen ? (bits[w] & scratch_[w]) : scratch_[w];
   has_past_[child_id] = 1;
 }
 
+void LandmarkCountHeuristic::add_applicable_achievers(const Landmark& lm, const StateView& state,
+                                                      std::vector<OperatorId>& out) const {
+  for (OperatorId o : lm.achievers) {
+    const GroundOperator& op = task_->operators[o];
+    if (!state.satisfies(op.precondition)) continue;
+    for (const GroundEffect& e : op.effects) {
+      if (e.is_add && e.fact == lm.fact && state.satisfies(e.condition)) {
+        out.push_back(o);
+        break;
+      }
+    }
+  }
+}
+
+void LandmarkCountHeuristic::accept_true_landmarks(const StateView& state) {
+  const auto& lms = graph_.landmarks();
+  std::vector<int>& ordered = ordered_scratch_;
+  ordered.clear();
+  for (int i = 0; i < graph_.size(); ++i) {
+    if (!state.test(lms[i].fact)) continue;
+    if (reasonable_orderings_ && !lms[i].reasonable_parents.empty()) {
+      ordered.push_back(i);
+    } else {
+      set_bit(scratch_, i);
+    }
+  }
+  // Parents first: a parent reached in the same step counts (only goals are ordered, and a
+  // goal's parents have no parents of their own in most tasks; one pass is enough for those).
+  const StateView accepted(scratch_);
+  for (int i : ordered) {
+    bool parents_reached = true;
+    for (int p : lms[i].reasonable_parents) parents_reached = parents_reached && accepted.test(p);
+    if (parents_reached) set_bit(scratch_, i);
+  }
+}
+
 int LandmarkCountHeuristic::compute(const StateView& state, int state_id,
-                                    std::vector<OperatorId>*) {
+                                    std::vector<OperatorId>* preferred) {
   if (!graph_.goal_reachable()) return kDeadEnd;
   if (!has_past(state_id)) notify_initial_state(state, state_id);
   const StateView reached({past(state_id), std::size_t(words_)});
@@ -64,6 +101,9 @@ int LandmarkCountHeuristic::compute(const StateView& state, int state_id,
     if (!needed) continue;
     if (lm.achievers.empty()) return kDeadEnd;  // must be reached again, and nothing adds it
     h += std::max(lm.min_cost == kDeadEnd ? 1 : lm.min_cost, 1);
+    if (preferred != nullptr && preferred_operators_) {
+      add_applicable_achievers(lm, state, *preferred);
+    }
   }
   return static_cast<int>(std::min<long long>(h, kDeadEnd - 1));
 }

@@ -4,7 +4,11 @@
 // true landmarks, then past(child) = past(parent) + landmarks true in child; a state reached by
 // several paths keeps the intersection. The estimate sums the cost of every landmark still to
 // reach plus every reached one that is needed again: false now and either a goal or a
-// greedy-necessary parent of a landmark still to reach.
+// greedy-necessary parent of a landmark still to reach. With reasonable orderings p -> q, a q
+// reached before p is not remembered (as LAMA accepts a landmark only after its parents): it
+// will be needed again after p.
+// Preferred operators (LAMA 2008/2011's "pref=true"; Fast Downward's lama-first has them off):
+// the operators applicable in the state that achieve a landmark needed now.
 #pragma once
 
 #include <memory>
@@ -18,9 +22,11 @@ namespace fleetplan::planner {
 
 class LandmarkCountHeuristic : public Heuristic {
  public:
-  LandmarkCountHeuristic(const GroundTask& task, CostType cost_type);
+  LandmarkCountHeuristic(const GroundTask& task, CostType cost_type,
+                         bool preferred_operators = false, bool reasonable_orderings = true);
   int compute(const StateView& state, int state_id, std::vector<OperatorId>* preferred) override;
   std::string name() const override { return "lmcount"; }
+  bool offers_preferred() const override { return preferred_operators_; }
   void notify_initial_state(const StateView& state, int state_id) override;
   void notify_transition(int parent_id, OperatorId op, const StateView& child,
                          int child_id) override;
@@ -29,16 +35,25 @@ class LandmarkCountHeuristic : public Heuristic {
 
  private:
   StateWord* past(int state_id);
+  // Marks in scratch_ the landmarks true in `state` (reasonable parents first, if ordered).
+  void accept_true_landmarks(const StateView& state);
   bool has_past(int state_id) const {
     return state_id < static_cast<int>(has_past_.size()) && has_past_[state_id];
   }
 
+  // Appends the applicable achievers of landmark `lm` (an add effect whose condition holds).
+  void add_applicable_achievers(const Landmark& lm, const StateView& state,
+                                std::vector<OperatorId>& out) const;
+
   const GroundTask* task_;
+  bool preferred_operators_ = false;
+  bool reasonable_orderings_ = true;
   LandmarkGraph graph_;
   int words_ = 0;
   std::vector<StateWord> past_;  // words_ per state id
   std::vector<char> has_past_;
   std::vector<StateWord> scratch_;
+  std::vector<int> ordered_scratch_;
 };
 
 }  // namespace fleetplan::planner

@@ -115,6 +115,39 @@ std::vector<char> reachable_without(const RelaxedTask& relaxed, const std::vecto
   return op_fired;
 }
 
+// Facts every application of `op` deletes when they hold: deletes that `op` does not re-add,
+// whose condition is implied by the precondition and the deleted fact itself.
+Label sure_deletes(const GroundOperator& op) {
+  Label out;
+  for (const GroundEffect& e : op.effects) {
+    if (e.is_add || !e.condition.neg.empty()) continue;
+    bool implied = true;
+    for (FactId c : e.condition.pos) {
+      implied = implied && (c == e.fact || std::binary_search(op.precondition.pos.begin(),
+                                                              op.precondition.pos.end(), c));
+    }
+    bool readded = false;
+    for (const GroundEffect& a : op.effects) readded = readded || (a.is_add && a.fact == e.fact);
+    if (implied && !readded) out.push_back(e.fact);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// Facts that every achiever of `lm` surely deletes.
+Label deleted_by_all_achievers(const GroundTask& task, const Landmark& lm) {
+  Label out;
+  bool first = true;
+  for (OperatorId o : lm.achievers) {
+    const Label d = sure_deletes(task.operators[o]);
+    out = first ? d : intersect(out, d);
+    first = false;
+    if (out.empty()) break;
+  }
+  return out;
+}
+
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions& options)
@@ -199,8 +232,38 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions&
       landmarks_[parent].greedy_necessary_children.push_back(i);
     }
   }
-  spdlog::debug("landmarks: {} fact landmarks, {} natural orderings{}", size(), num_orderings_,
+  add_reasonable_orderings(task);
+  spdlog::debug("landmarks: {} fact landmarks, {} natural, {} reasonable orderings{}", size(),
+                num_orderings_, num_reasonable_,
                 exact_first_achievers ? "" : " (approximate first achievers)");
+}
+
+void LandmarkGraph::add_reasonable_orderings(const GroundTask& task) {
+  std::vector<char> is_goal(task.num_facts(), 0);
+  for (const Landmark& lm : landmarks_) {
+    if (lm.is_goal) is_goal[lm.fact] = 1;
+  }
+  std::vector<std::vector<int>> before(size());  // before[q]: goals p with p -> q
+  for (int p = 0; p < size(); ++p) {
+    const Landmark& lm = landmarks_[p];
+    if (!lm.is_goal || lm.true_in_initial_state) continue;
+    Label interfering = deleted_by_all_achievers(task, lm);
+    for (int x : lm.greedy_necessary_parents) {
+      interfering = unite(interfering, deleted_by_all_achievers(task, landmarks_[x]));
+    }
+    for (FactId q : interfering) {
+      const int qi = landmark_of_fact_[q];
+      if (qi >= 0 && qi != p && is_goal[q]) before[qi].push_back(p);
+    }
+  }
+  // Two goals that each delete the other give no useful order: drop both orderings.
+  for (int q = 0; q < size(); ++q) {
+    for (int p : before[q]) {
+      if (std::find(before[p].begin(), before[p].end(), q) != before[p].end()) continue;
+      landmarks_[q].reasonable_parents.push_back(p);
+      ++num_reasonable_;
+    }
+  }
 }
 
 }  // namespace fleetplan::planner

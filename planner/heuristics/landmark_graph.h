@@ -8,6 +8,9 @@
 // Orderings: q -> p is natural when q is in p's label; greedy-necessary when q is in the
 // precondition of every first achiever of p (an achiever applicable in the relaxation before p
 // is reached). Greedy-necessary orderings tell which reached landmarks are needed again.
+// Reasonable orderings (Hoffmann, Porteous & Sebastia 2004), between goals only: p -> q when
+// every achiever of p, or of a greedy-necessary parent of p, deletes q, so reaching q first
+// wastes it. Without mutex groups the interference test is this delete test alone.
 #pragma once
 
 #include <vector>
@@ -26,6 +29,7 @@ struct Landmark {
   std::vector<int> natural_parents;         // landmark indices
   std::vector<int> greedy_necessary_parents;
   std::vector<int> greedy_necessary_children;
+  std::vector<int> reasonable_parents;  // goals to reach before this goal (see above)
   int min_cost = 0;  // cheapest achiever under the graph's CostType (0 if true initially)
 };
 
@@ -47,12 +51,16 @@ class LandmarkGraph {
   // False when some goal is unreachable even in the delete relaxation.
   bool goal_reachable() const { return goal_reachable_; }
   int num_orderings() const { return num_orderings_; }
+  int num_reasonable_orderings() const { return num_reasonable_; }
 
  private:
+  void add_reasonable_orderings(const GroundTask& task);
+
   std::vector<Landmark> landmarks_;
   std::vector<int> landmark_of_fact_;
   bool goal_reachable_ = true;
   int num_orderings_ = 0;
+  int num_reasonable_ = 0;
 };
 
 }  // namespace fleetplan::planner

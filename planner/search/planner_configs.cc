@@ -37,11 +37,11 @@ struct Phase {
 
 // LAMA's pair of heuristics: h^FF (preferred operators) and landmark count.
 Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType search_costs,
-                 bool greedy, int weight) {
+                 bool greedy, int weight, bool landmark_preferred = false) {
   Phase p;
   p.lazy = true;
   p.add(std::make_unique<FFHeuristic>(task, heuristic_costs), true);
-  p.add(std::make_unique<LandmarkCountHeuristic>(task, heuristic_costs), true);
+  p.add(std::make_unique<LandmarkCountHeuristic>(task, heuristic_costs, landmark_preferred), true);
   p.options.cost_type = search_costs;
   p.options.greedy = greedy;
   p.options.weight = weight;
@@ -60,6 +60,22 @@ struct ConfigInfo {
 bool lama_first(const GroundTask& task, int i, Phase& p) {
   if (i > 0) return false;
   p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  return true;
+}
+
+// LAMA as published (2008/2011): the landmark heuristic marks preferred operators too.
+bool lama_first_lmpref(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1, true);
+  return true;
+}
+
+// Without the reasonable orderings of the goals (for comparison).
+bool lama_first_unordered(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  p.owned[1] = std::make_unique<LandmarkCountHeuristic>(task, CostType::kOne, false, false);
+  p.options.heuristics[1] = p.options.preferred[1] = p.owned[1].get();
   return true;
 }
 
@@ -122,6 +138,10 @@ bool wastar_ff(const GroundTask& task, int i, Phase& p) {
 constexpr ConfigInfo kConfigs[] = {
     {"lama-first", "lazy GBFS, h^FF + landmark count, preferred operators, unit costs (default)",
      false, lama_first},
+    {"lama-first-lmpref", "lama-first with preferred operators from landmark count as well", false,
+     lama_first_lmpref},
+    {"lama-first-unordered", "lama-first without reasonable orderings of the goals", false,
+     lama_first_unordered},
     {"lama",
      "anytime LAMA: lama-first, then lazy weighted A* w=5,3,2,1, better plans until the "
      "time limit",

@@ -1,6 +1,8 @@
 // Landmarks and the landmark-count heuristic on hand-made tasks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "planner/heuristics/landmark_count.h"
 #include "planner/heuristics/landmark_graph.h"
 #include "tests/planner/heuristics/test_tasks.h"
@@ -76,7 +78,7 @@ TEST(LandmarkCount, LostGoalIsNeededAgain) {
   b.init({});
   b.goal({g, h_fact});
   const GroundTask task = b.build();
-  LandmarkCountHeuristic h(task, CostType::kOne);
+  LandmarkCountHeuristic h(task, CostType::kOne, false, /*reasonable_orderings=*/false);
   const auto s0 = pack(task, {});
   h.notify_initial_state(StateView(s0), 0);
   EXPECT_EQ(h.compute(StateView(s0), 0, nullptr), 2);
@@ -86,6 +88,58 @@ TEST(LandmarkCount, LostGoalIsNeededAgain) {
   const auto s2 = pack(task, {h_fact});
   h.notify_transition(1, 1, StateView(s2), 2);
   EXPECT_EQ(h.compute(StateView(s2), 2, nullptr), 1);  // g again
+}
+
+// The same task with reasonable orderings: the only achiever of goal h deletes goal g, so
+// h -> g; g reached first is not remembered (h stays 2), g reached after h is.
+TEST(LandmarkCount, GoalReachedTooEarlyIsNotAccepted) {
+  testing::TaskBuilder b;
+  const FactId g = b.fact("g"), h_fact = b.fact("h");
+  b.op("add-g", {}, {g});
+  b.op("add-h-del-g", {g}, {h_fact}, {g});
+  b.init({});
+  b.goal({g, h_fact});
+  const GroundTask task = b.build();
+  LandmarkCountHeuristic h(task, CostType::kOne);
+  const LandmarkGraph& graph = h.graph();
+  EXPECT_EQ(graph.num_reasonable_orderings(), 1);
+  EXPECT_EQ(graph.landmarks()[graph.find(g)].reasonable_parents,
+            (std::vector<int>{graph.find(h_fact)}));
+  const auto s0 = pack(task, {});
+  h.notify_initial_state(StateView(s0), 0);
+  const auto s1 = pack(task, {g});
+  h.notify_transition(0, 0, StateView(s1), 1);
+  EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), 2);
+  const auto s2 = pack(task, {h_fact});
+  h.notify_transition(1, 1, StateView(s2), 2);
+  EXPECT_EQ(h.compute(StateView(s2), 2, nullptr), 1);
+  const auto s3 = pack(task, {g, h_fact});
+  h.notify_transition(2, 0, StateView(s3), 3);
+  EXPECT_EQ(h.compute(StateView(s3), 3, nullptr), 0);
+}
+
+// Preferred operators: the applicable achievers of needed landmarks. In the diamond's initial
+// state o1 (adds a) and o2 (adds b) are; o3 and o4 are not applicable; none without the option.
+TEST(LandmarkCount, PreferredOperatorsAreApplicableAchievers) {
+  const GroundTask task = testing::diamond_task();
+  const auto init = pack(task, {0});
+  LandmarkCountHeuristic plain(task, CostType::kOne);
+  EXPECT_FALSE(plain.offers_preferred());
+  LandmarkCountHeuristic h(task, CostType::kOne, true);
+  EXPECT_TRUE(h.offers_preferred());
+  h.notify_initial_state(StateView(init), 0);
+  std::vector<OperatorId> preferred;
+  EXPECT_EQ(h.compute(StateView(init), 0, &preferred), 4);
+  std::sort(preferred.begin(), preferred.end());
+  preferred.erase(std::unique(preferred.begin(), preferred.end()), preferred.end());
+  EXPECT_EQ(preferred, (std::vector<OperatorId>{0, 1}));
+  // After o1 (a reached), o3 adds g1 and is applicable; o4 still needs b.
+  const auto after_o1 = pack(task, {0, 1});
+  h.notify_transition(0, 0, StateView(after_o1), 1);
+  preferred.clear();
+  EXPECT_EQ(h.compute(StateView(after_o1), 1, &preferred), 3);
+  std::sort(preferred.begin(), preferred.end());
+  EXPECT_EQ(preferred, (std::vector<OperatorId>{1, 2}));
 }
 
 }  // namespace
