@@ -34,13 +34,17 @@ void Engine::finalize(bool stopped) {
   for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
     TaskRun& task = tasks_[t];
     const double deadline = scenario_.tasks[t].deadline;
-    if (task.released && !task.done && deadline <= end && !task.missed) {
+    // A run that ended on its own (not at the time limit) leaves open tasks open for good:
+    // they miss any finite deadline, also one later than the end of the run.
+    const bool never_done = !stopped && std::isfinite(deadline);
+    if (task.released && !task.done && (deadline <= end || never_done) && !task.missed) {
       task.missed = true;
       Event event;
       event.time = deadline;
       event.kind = EventKind::kDeadlineMissed;
       event.task = scenario_.tasks[t].id;
-      event.detail = "still open at its deadline";
+      event.detail = deadline <= end ? "still open at its deadline"
+                                     : "can never finish: the run ended with it open";
       result_.events.push_back(std::move(event));
     }
   }

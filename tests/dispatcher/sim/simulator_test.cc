@@ -126,6 +126,23 @@ TEST_P(EveryPolicy, LateTaskIsADeadlineMissButDone) {
   EXPECT_EQ(count_events(result, EventKind::kDeadlineMissed), 1);
 }
 
+// A task that can never finish misses its deadline even when the run ends before it.
+TEST_P(EveryPolicy, TaskThatCanNeverFinishMissesALaterDeadline) {
+  Scenario scenario;
+  scenario.robots = {mobile("r", 0, 0)};
+  scenario.tasks = {task("stuck", 0, {act("weld", "weld", 1, 1, 1)}),
+                    task("fine", 0, {act("go", "move", 0, 1, 1)})};
+  scenario.tasks[0].deadline = 500;  // far after the run ends (about minute 2)
+  scenario.tasks[1].deadline = 500;
+  const SimulationResult result = run(scenario, GetParam());
+  EXPECT_TRUE(check_invariants(scenario, result).empty());
+  EXPECT_FALSE(result.tasks[0].done);
+  EXPECT_TRUE(result.tasks[0].deadline_missed);
+  EXPECT_FALSE(result.tasks[1].deadline_missed);
+  EXPECT_EQ(result.metrics.deadline_misses, 1);
+  EXPECT_EQ(count_events(result, EventKind::kDeadlineMissed), 1);
+}
+
 TEST_P(EveryPolicy, TimeLimitStopsTheRunWithReasons) {
   Scenario scenario;
   scenario.robots = {mobile("r", 0, 0)};
