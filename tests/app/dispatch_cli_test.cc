@@ -1,6 +1,8 @@
 // `fleetplan dispatch` and `fleetplan compare` end to end: the built executable on the bundled
 // scenarios and on a broken one.
 #include <gtest/gtest.h>
+
+#include "tests/app/cli_run.h"
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -16,40 +18,10 @@ namespace fs = std::filesystem;
 
 const std::string kProblems = std::string(FLEETPLAN_SOURCE_DIR) + "/problems/dispatch/";
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path temp_dir() {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) /
-      ("fleetplan-app-" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-// Runs `fleetplan <args>` (args are shell words, quoted by the caller where needed).
-CliRun fleetplan(const std::string& args) {
-  const fs::path dir = temp_dir();
-  const std::string command = std::string("'") + FLEETPLAN_BINARY + "' " + args + " >'" +
-                              (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = slurp(dir / "stdout");
-  run.err = slurp(dir / "stderr");
-  return run;
-}
+using fleetplan::test::CliRun;
+using fleetplan::test::fleetplan;
+using fleetplan::test::slurp;
+using fleetplan::test::test_temp_dir;
 
 const nlohmann::json& policy(const nlohmann::json& report, const std::string& name) {
   for (const auto& p : report["policies"]) {
@@ -70,7 +42,7 @@ std::string robot_of(const nlohmann::json& p, const std::string& task, const std
 }
 
 TEST(CompareCommand, PaperExperiment2AsJson) {
-  const fs::path svg = temp_dir() / "exp2.svg";
+  const fs::path svg = test_temp_dir() / "exp2.svg";
   const CliRun run =
       fleetplan("compare '" + kProblems + "paper-exp2.yaml' --json --gantt '" + svg.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -113,7 +85,7 @@ TEST(CompareCommand, PaperExperiment1EmergencyGoesToTheWaitingTurtleBotUnderTheA
 }
 
 TEST(CompareCommand, TableShowsThePoliciesSideBySide) {
-  const fs::path svg = temp_dir() / "table.svg";
+  const fs::path svg = test_temp_dir() / "table.svg";
   const CliRun run =
       fleetplan("compare '" + kProblems + "paper-exp2.yaml' --gantt '" + svg.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -124,7 +96,7 @@ TEST(CompareCommand, TableShowsThePoliciesSideBySide) {
 }
 
 TEST(CompareCommand, WritesTheChartsToTheDefaultFileInTheCurrentDirectory) {
-  const fs::path dir = temp_dir();
+  const fs::path dir = test_temp_dir();
   const std::string command = "cd '" + dir.string() + "' && '" + FLEETPLAN_BINARY + "' compare '" +
                               kProblems + "paper-exp1.yaml' --quiet >/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0);
@@ -133,7 +105,7 @@ TEST(CompareCommand, WritesTheChartsToTheDefaultFileInTheCurrentDirectory) {
 }
 
 TEST(DispatchCommand, WritesTableGanttAndEventLog) {
-  const fs::path dir = temp_dir();
+  const fs::path dir = test_temp_dir();
   const CliRun run =
       fleetplan("dispatch '" + kProblems + "paper-exp2.yaml' --policy greedy --gantt '" +
                 (dir / "g.svg").string() + "' --events '" + (dir / "e.jsonl").string() + "'");
@@ -163,7 +135,7 @@ TEST(DispatchCommand, JsonHasOnePolicy) {
 }
 
 TEST(DispatchCommand, BadScenarioExitsWithInputErrorNamingTheField) {
-  const fs::path bad = temp_dir() / "bad.yaml";
+  const fs::path bad = test_temp_dir() / "bad.yaml";
   std::ofstream(bad) << "robots:\n"
                         "  - name: r\n"
                         "    capabilities: {move: 0.5, pick: 1.5}\n"

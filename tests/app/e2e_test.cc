@@ -3,6 +3,8 @@
 // the PDDL-planned experiments dispatch exactly like their hand-written action graphs
 // (problems/dispatch/), and that an unsolvable task is reported while the rest carries on.
 #include <gtest/gtest.h>
+
+#include "tests/app/cli_run.h"
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -18,39 +20,10 @@ namespace fs = std::filesystem;
 
 const std::string kRoot = FLEETPLAN_SOURCE_DIR;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path temp_dir() {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) /
-      ("fleetplan-e2e-" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-CliRun fleetplan(const std::string& args) {
-  const fs::path dir = temp_dir();
-  const std::string command = std::string("'") + FLEETPLAN_BINARY + "' " + args + " >'" +
-                              (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = slurp(dir / "stdout");
-  run.err = slurp(dir / "stderr");
-  return run;
-}
+using fleetplan::test::CliRun;
+using fleetplan::test::fleetplan;
+using fleetplan::test::slurp;
+using fleetplan::test::test_temp_dir;
 
 nlohmann::json run_json(const std::string& args) {
   const CliRun run = fleetplan(args);
@@ -149,7 +122,7 @@ TEST(EndToEndTest, Experiment1TheWaitingTurtleBotServesTheEmergency) {
 }
 
 TEST(EndToEndTest, DemoPrintsTheComparisonAndWritesTheGanttCharts) {
-  const fs::path out = temp_dir() / "demo-out";
+  const fs::path out = test_temp_dir() / "demo-out";
   const CliRun run = fleetplan("demo --output-dir '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("planning: 10 task(s) from PDDL"), std::string::npos) << run.out;
@@ -163,7 +136,7 @@ TEST(EndToEndTest, DemoPrintsTheComparisonAndWritesTheGanttCharts) {
 }
 
 TEST(EndToEndTest, UnsolvableTaskIsReportedAndTheRestCarriesOn) {
-  const fs::path scenario = temp_dir() / "unsolvable.yaml";
+  const fs::path scenario = test_temp_dir() / "unsolvable.yaml";
   std::ofstream(scenario) << "pddl:\n  domain: " << kRoot << "/domains/service/domain.pddl\n"
                           << "  actions: {goto: {capability: move}, carry: {capability: move}}\n"
                           << "  objects: 'mobile_1 - mobile crate - item a b - location'\n"

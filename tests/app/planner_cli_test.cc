@@ -1,60 +1,42 @@
 // End-to-end tests of the planner side of `fleetplan`: ground and validate, their output, their
 // messages on bad input and the documented exit codes (README, "Exit codes").
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
+
+#include "tests/app/cli_run.h"
 
 namespace {
 
-struct Run {
+// Output checks look at stdout and stderr together.
+struct CliOutput {
   int exit_code = -1;
-  std::string output;  // stdout and stderr together
+  std::string output;
 };
 
-Run run(const std::string& args) {
-  const std::string command = std::string(FLEETPLAN_BINARY) + " " + args + " 2>&1";
-  Run r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    r.output += buffer.data();
-  }
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+CliOutput run(const std::string& args) {
+  const fleetplan::test::CliRun r = fleetplan::test::fleetplan(args);
+  return {r.exit_code, r.all()};
 }
 
 std::string repo(const std::string& relative) {
   return std::string(FLEETPLAN_SOURCE_DIR) + "/" + relative;
 }
 
-// A file in the test's temporary folder with the given text.
-std::string temp_file(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "fleetplan_cli_test";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
+using fleetplan::test::temp_file;
 
 const std::string kBlocksDomain = repo("domains/blocks/domain.pddl");
 const std::string kBlocksProblem = repo("problems/blocks/probBLOCKS-4-1.pddl");
 const std::string kBlocksPlan = repo("problems/blocks/probBLOCKS-4-1.plan");
 
 TEST(PlannerCli, NoArgumentsPrintsUsageAndExitsWithInputError) {
-  const Run r = run("");
+  const CliOutput r = run("");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("usage: fleetplan COMMAND"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, HelpListsCommandsAndExitCodes) {
-  const Run r = run("--help");
+  const CliOutput r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("ground"), std::string::npos);
   EXPECT_NE(r.output.find("validate"), std::string::npos);
@@ -62,13 +44,13 @@ TEST(PlannerCli, HelpListsCommandsAndExitCodes) {
 }
 
 TEST(PlannerCli, UnknownCommandIsAnInputError) {
-  const Run r = run("fly");
+  const CliOutput r = run("fly");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown command 'fly'"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, GroundPrintsSizesAndPhaseTimes) {
-  const Run r = run("ground " + kBlocksDomain + " " + kBlocksProblem);
+  const CliOutput r = run("ground " + kBlocksDomain + " " + kBlocksProblem);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* field : {"facts", "operators", "axioms", "time parse", "time normalise",
                             "time ground"}) {
@@ -79,25 +61,25 @@ TEST(PlannerCli, GroundPrintsSizesAndPhaseTimes) {
 }
 
 TEST(PlannerCli, GroundHelpDescribesTheCommand) {
-  const Run r = run("ground --help");
+  const CliOutput r = run("ground --help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("usage: fleetplan ground DOMAIN PROBLEM"), std::string::npos);
 }
 
 TEST(PlannerCli, MissingArgumentIsAnInputError) {
-  const Run r = run("ground " + kBlocksDomain);
+  const CliOutput r = run("ground " + kBlocksDomain);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("problem"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, MissingFileNamesTheFile) {
-  const Run r = run("ground /nonexistent/domain.pddl " + kBlocksProblem);
+  const CliOutput r = run("ground /nonexistent/domain.pddl " + kBlocksProblem);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent/domain.pddl"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, DirectoryInsteadOfFileIsAnInputError) {
-  const Run r = run("ground " + repo("domains") + " " + kBlocksProblem);
+  const CliOutput r = run("ground " + repo("domains") + " " + kBlocksProblem);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("directory"), std::string::npos) << r.output;
 }
@@ -107,7 +89,7 @@ TEST(PlannerCli, SyntaxErrorShowsPositionLineAndCaret) {
                                        "(define (domain d)\n"
                                        "  (:predicates (p ?x)\n"
                                        "  (:action a :parameters (?x) :effect (p ?x)))\n");
-  const Run r = run("ground " + domain + " " + kBlocksProblem);
+  const CliOutput r = run("ground " + domain + " " + kBlocksProblem);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("broken.pddl:3:3: error: expected ')' to close (:predicates"),
             std::string::npos)
@@ -124,7 +106,7 @@ TEST(PlannerCli, DurativeActionsAreRefusedAsUnsupported) {
                                        "    :condition () :effect (at end (p))))\n");
   const std::string problem =
       temp_file("durative-p.pddl", "(define (problem q) (:domain t) (:init) (:goal (p)))\n");
-  const Run r = run("ground " + domain + " " + problem);
+  const CliOutput r = run("ground " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("durative.pddl:3:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("not supported yet"), std::string::npos) << r.output;
@@ -136,27 +118,27 @@ TEST(PlannerCli, StrictTurnsWarningsIntoErrors) {
       "(define (problem q) (:domain other) (:objects a)\n"
       "  (:init (clear a) (ontable a) (handempty)) (:goal (holding a)))\n");
   EXPECT_EQ(run("ground " + kBlocksDomain + " " + problem).exit_code, 0);
-  const Run strict = run("ground --strict " + kBlocksDomain + " " + problem);
+  const CliOutput strict = run("ground --strict " + kBlocksDomain + " " + problem);
   EXPECT_EQ(strict.exit_code, 2);
   EXPECT_NE(strict.output.find("foreign.pddl:1:"), std::string::npos) << strict.output;
 }
 
 TEST(PlannerCli, ValidateAcceptsAValidPlan) {
-  const Run r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + kBlocksPlan);
+  const CliOutput r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + kBlocksPlan);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("VALID"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, ValidateRejectsATruncatedPlanWithExitCode1) {
   const std::string plan = temp_file("short.plan", "(pick-up b)\n");
-  const Run r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + plan);
+  const CliOutput r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + plan);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("INVALID"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, ValidateNamesAnUnknownAction) {
   const std::string plan = temp_file("unknown.plan", "(teleport a b)\n");
-  const Run r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + plan);
+  const CliOutput r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + plan);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("teleport"), std::string::npos) << r.output;
 }

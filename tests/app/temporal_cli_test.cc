@@ -2,54 +2,25 @@
 // actions): the temporal route is taken, the plan comes out in the IPC temporal format with its
 // makespan, it validates, and the exit codes are the classical ones.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 
+#include "tests/app/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout only
-};
+using fleetplan::test::CliRun;
+using fleetplan::test::slurp;
+using fleetplan::test::temp_file;
 
-CliRun run(const std::string& args) {
-  const std::string command = std::string(FLEETPLAN_BINARY) + " " + args + " 2>/dev/null";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    r.out += buffer.data();
-  }
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& args) { return fleetplan::test::fleetplan(args); }
 
 std::string repo(const std::string& relative) {
   return std::string(FLEETPLAN_SOURCE_DIR) + "/" + relative;
-}
-
-std::string temp_file(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "fleetplan_temporal_cli_test";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // The figure after "; makespan = ", or -1.
@@ -81,7 +52,7 @@ TEST(TemporalCli, PlannedPlanValidates) {
   const std::string plan = temp_file("iros.plan", "");
   const CliRun p = run("plan " + kIrosDomain + " " + kIrosProblem + " --plan-file " + plan);
   ASSERT_EQ(p.exit_code, 0);
-  EXPECT_GT(makespan_of(read(plan)), 0) << read(plan);
+  EXPECT_GT(makespan_of(slurp(plan)), 0) << slurp(plan);
   const CliRun v = run("validate " + kIrosDomain + " " + kIrosProblem + " " + plan);
   EXPECT_EQ(v.exit_code, 0) << v.out;
   EXPECT_NE(v.out.find("VALID"), std::string::npos) << v.out;
