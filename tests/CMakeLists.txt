@@ -8,6 +8,7 @@ function(fleetplan_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main fleetplan_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # "tests/..." helpers
   target_compile_definitions(${name} PRIVATE
     FLEETPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

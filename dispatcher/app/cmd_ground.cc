@@ -1,4 +1,6 @@
 // fleetplan ground DOMAIN PROBLEM: parse, normalise and ground; print sizes and phase times.
+#include <fmt/format.h>
+
 #include <chrono>
 #include <iostream>
 
@@ -37,19 +39,23 @@ int run_ground(const CommandArgs& cmd) {
 
   int derived = 0;
   for (const auto& f : task.facts) derived += f.is_derived ? 1 : 0;
-  std::cout << "domain        " << lifted.domain_name << "\n"
-            << "problem       " << lifted.problem_name << "\n"
-            << "facts         " << task.num_facts() << " (" << derived << " derived)\n"
-            << "operators     " << task.num_operators() << "\n"
-            << "axioms        " << task.axioms.size() << " in " << task.num_axiom_layers
-            << " layers\n"
-            << "goal facts    " << task.goal.pos.size() + task.goal.neg.size() << "\n"
-            << "action costs  " << (task.has_action_costs ? "yes" : "no (unit cost)") << "\n"
-            << "time parse    " << parse_s << " s\n"
-            << "time normalise " << stats.normalize_seconds << " s\n"
-            << "time ground   " << stats.ground_seconds << " s\n"
-            << "time total    " << parse_s + stats.normalize_seconds + stats.ground_seconds
-            << " s\n";
+  const double total = parse_s + stats.normalize_seconds + stats.ground_seconds;
+  auto row = [](const std::string& label, const std::string& value) {
+    std::cout << label << std::string(16 - label.size(), ' ') << value << "\n";
+  };
+  row("domain", lifted.domain_name);
+  row("problem", lifted.problem_name);
+  row("facts", std::to_string(task.num_facts()) + " (" + std::to_string(derived) + " derived)");
+  row("operators", std::to_string(task.num_operators()));
+  row("axioms", std::to_string(task.axioms.size()) + " in " +
+                    std::to_string(task.num_axiom_layers) + " layers");
+  row("goal facts", std::to_string(task.goal.pos.size() + task.goal.neg.size()));
+  row("action costs", task.has_action_costs ? "yes" : "no (unit cost)");
+  auto seconds = [](double s) { return fmt::format("{:.4f} s", s); };
+  row("time parse", seconds(parse_s));
+  row("time normalise", seconds(stats.normalize_seconds));
+  row("time ground", seconds(stats.ground_seconds));
+  row("time total", seconds(total));
   return 0;
 }
 

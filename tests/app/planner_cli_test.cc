@@ -57,7 +57,7 @@ TEST(PlannerCli, GroundPrintsSizesAndPhaseTimes) {
     EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n" << r.output;
   }
   // blocks with 4 blocks: pick-up/put-down 4 each, stack/unstack 12 each (no block on itself).
-  EXPECT_NE(r.output.find("operators     32"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("operators       32\n"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, GroundHelpDescribesTheCommand) {
