@@ -13,7 +13,9 @@ function(fleetplan_add_test name)
     FLEETPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     FLEETPLAN_BINARY="$<TARGET_FILE:fleetplan>")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  # A GTEST_SKIP() shows as skipped in ctest, not as passed.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 foreach(dir IN ITEMS planner planner/pddl planner/normalize planner/ground planner/validate
