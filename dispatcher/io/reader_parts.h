@@ -23,6 +23,10 @@ struct PlaceBook {
 // `[x, y]` or the name of a location or waypoint. On a road map the place must be a waypoint.
 Location read_place(const YamlField& field, const PlaceBook& places);
 
+// One robot (name, type, capabilities, position, speed, reach); live mode's robot_joined
+// events and fleet files read robots with it too.
+Robot read_robot(const YamlField& field, const PlaceBook& places);
+
 // A task given as PDDL instead of actions: the fields pddl_reader.cc interprets.
 struct PddlTaskFields {
   std::optional<YamlField> problem;    // a problem file

@@ -126,6 +126,13 @@ std::map<std::string, Location> read_locations(const YamlField& field, const Map
   return named;
 }
 
+std::string file_stem(const std::string& file_name) {
+  const std::string stem = std::filesystem::path(file_name).stem().string();
+  return stem.empty() ? "scenario" : stem;
+}
+
+}  // namespace
+
 Robot read_robot(const YamlField& field, const PlaceBook& places) {
   field.expect_keys({"name", "type", "capabilities", "position", "speed", "reach"});
   Robot robot;
@@ -151,13 +158,6 @@ Robot read_robot(const YamlField& field, const PlaceBook& places) {
   }
   return robot;
 }
-
-std::string file_stem(const std::string& file_name) {
-  const std::string stem = std::filesystem::path(file_name).stem().string();
-  return stem.empty() ? "scenario" : stem;
-}
-
-}  // namespace
 
 Location read_place(const YamlField& field, const PlaceBook& places) {
   if (field.is_sequence()) return locate_point(field, read_point(field), *places.map);

@@ -33,37 +33,6 @@ std::map<std::string, Location> read_places(const YamlField& field, const Map& m
 
 }  // namespace
 
-Robot read_robot_field(const YamlField& field, const PlaceBook& places) {
-  // The scenario reader's rules for a robot (io/scenario_reader.cc), repeated here because
-  // that reader keeps its robot reader to itself.
-  field.expect_keys({"name", "type", "capabilities", "position", "speed", "reach"});
-  Robot robot;
-  const YamlField name = field.require("name");
-  robot.name = name.text();
-  if (robot.name.empty()) name.fail("a name must not be empty");
-  if (auto type = field.find("type")) robot.type = type->text();
-  const YamlField capabilities = field.require("capabilities");
-  for (const auto& [capability, suitability] : capabilities.entries()) {
-    if (capability.empty()) suitability.fail("a capability name must not be empty");
-    const double c = suitability.number();
-    if (!(c > 0 && c <= 1)) {
-      suitability.fail(fmt::format("suitability must be in (0, 1], got {}", c));
-    }
-    robot.capabilities.emplace(capability, c);
-  }
-  if (robot.capabilities.empty()) capabilities.fail("a robot needs at least one capability");
-  robot.start = read_place(field.require("position"), places);
-  if (auto speed = field.find("speed")) {
-    robot.speed = speed->number();
-    if (robot.speed < 0) speed->fail(fmt::format("speed must be >= 0, got {}", robot.speed));
-  }
-  if (auto reach = field.find("reach")) {
-    robot.reach = reach->number();
-    if (robot.reach < 0) reach->fail(fmt::format("reach must be >= 0, got {}", robot.reach));
-  }
-  return robot;
-}
-
 Fleet read_fleet(std::string_view text, const std::string& file_name) {
   const YamlField root = parse_yaml(text, file_name);
   if (root.is_null()) throw ScenarioError(root.source().locate(YAML::Mark()), "the file is empty");
@@ -117,7 +86,7 @@ Fleet read_fleet(std::string_view text, const std::string& file_name) {
   std::set<std::string> names;
   if (auto robots = root.find("robots")) {
     for (const YamlField& item : robots->items()) {
-      Robot robot = read_robot_field(item, book);
+      Robot robot = read_robot(item, book);
       if (!names.insert(robot.name).second) {
         item.require("name").fail("duplicate robot name '" + robot.name + "'");
       }

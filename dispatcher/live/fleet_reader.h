@@ -25,8 +25,5 @@ struct Fleet {
 Fleet read_fleet_file(const std::string& path);
 Fleet read_fleet(std::string_view text, const std::string& file_name);
 
-// One robot as the scenario format writes it (name, type, capabilities, position, speed,
-// reach); `robot_joined` events use it too.
-Robot read_robot_field(const YamlField& field, const PlaceBook& places);
 
 }  // namespace fleetplan::dispatcher

@@ -188,7 +188,7 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
                        optional_text(root, "action"));
   } else if (event == "robot_joined") {
     root.expect_keys({"event", "time", "robot"});
-    Robot robot = read_robot_field(root.require("robot"), places);
+    Robot robot = read_robot(root.require("robot"), places);
     advance();
     dispatcher_.robot_joined(std::move(robot));
   } else if (event == "robot_left") {
