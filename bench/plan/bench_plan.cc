@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "bench/common/bench_util.h"
 #include "bench/plan/results.h"
 
 namespace fs = std::filesystem;
@@ -23,41 +24,8 @@ using fleetplan::bench::ResultRow;
 
 namespace {
 
-// Runs argv with stdout and stderr to `log`; kills it after `kill_after_s`. Returns the exit
-// code, or -1 if it was killed or crashed.
-int run_child(const std::vector<std::string>& argv, const std::string& log, double kill_after_s) {
-  std::cout.flush();  // the child must not inherit (and flush) our buffered output
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout)) {
-      _exit(127);
-    }
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-        kill_after_s) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using fleetplan::bench::read_file;
+using fleetplan::bench::run_child;
 
 // Fills sizes, times and expansions from the child's log.
 void parse_log(const std::string& log, ResultRow& row) {

@@ -1,5 +1,7 @@
 #include "bench/plan/results.h"
 
+#include "bench/common/bench_util.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,38 +13,12 @@
 namespace fleetplan::bench {
 namespace {
 
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string f;
-  while (std::getline(in, f, '\t')) fields.push_back(f);
-  return fields;
-}
-
-double to_double(const std::string& s) {
-  try {
-    return s.empty() || s == "-" ? -1 : std::stod(s);
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
 long long to_int(const std::string& s) {
   return static_cast<long long>(to_double(s));
 }
 
-std::string num(double v, int precision) {
-  return v < 0 ? "-" : fmt::format("{:.{}f}", v, precision);
-}
 std::string num(long long v) {
   return v < 0 ? "-" : std::to_string(v);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
 }  // namespace

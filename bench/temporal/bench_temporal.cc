@@ -18,6 +18,7 @@
 #include <set>
 #include <thread>
 
+#include "bench/common/bench_util.h"
 #include "bench/temporal/temporal_results.h"
 
 namespace fs = std::filesystem;
@@ -26,52 +27,8 @@ using fleetplan::bench::TemporalRow;
 
 namespace {
 
-// Runs argv with stdout to /dev/null and stderr to `log`; kills it after `kill_after_s`.
-// Returns the exit code, or -1 if it was killed or crashed; *cpu_s is the child's CPU time
-// (user + system), which on a shared machine says more than the wall time.
-int run_child(const std::vector<std::string>& argv, const std::string& log, double kill_after_s,
-              double* cpu_s = nullptr) {
-  std::cout.flush();  // the child must not inherit (and flush) our buffered output
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout)) {
-      _exit(127);
-    }
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  int status = 0;
-  rusage usage{};
-  const auto cpu = [&] {
-    if (cpu_s != nullptr) {
-      *cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-               static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
-    }
-  };
-  while (wait4(pid, &status, WNOHANG, &usage) == 0) {
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-        kill_after_s) {
-      kill(pid, SIGKILL);
-      wait4(pid, &status, 0, &usage);
-      cpu();
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  cpu();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using fleetplan::bench::read_file;
+using fleetplan::bench::run_child;
 
 // Steps and makespan of a plan file written by `fleetplan plan` on a temporal domain.
 void parse_plan(const std::string& plan, TemporalRow& row) {

@@ -1,5 +1,7 @@
 #include "bench/temporal/temporal_results.h"
 
+#include "bench/common/bench_util.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,35 +17,6 @@ namespace fleetplan::bench {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, '\t')) fields.push_back(field);
-  return fields;
-}
-
-// "-", empty and words (optic.tsv's ninth column is VAL's verdict, ours the CPU time) stand
-// for an absent figure.
-double to_double(const std::string& s) {
-  try {
-    return s.empty() || s == "-" ? -1 : std::stod(s);
-  } catch (const std::logic_error&) {
-    return -1;
-  }
-}
-
-std::string num(double v, int decimals) {
-  return v < 0 ? "-" : fmt::format("{:.{}f}", v, decimals);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 }  // namespace
 
