@@ -11,6 +11,7 @@
 namespace fleetplan::planner {
 namespace {
 
+using testing::blocks;
 using testing::conj;
 using testing::cost_task;
 using testing::disj;
@@ -191,29 +192,7 @@ TEST(Grounder, ThousandsOfObjectsJoinThroughIndexes) {
 TEST(Grounder, H2PruningRemovesOperatorsNeedingMutexFacts) {
   // One block: (stack b b) needs (holding b) and (clear b), never true together; with it gone,
   // (on b b) is never reached and (unstack b b) can never apply either.
-  TaskBuilder b;
-  b.objects("object", {"b1"});
-  for (const char* p : {"holding", "clear", "ontable"}) b.predicate(p, {"object"});
-  b.predicate("on", {"object", "object"});
-  b.predicate("handempty", {});
-  auto x = b.var("?x", 0), y = b.var("?y", 1);
-  b.action("pick-up", {x},
-           conj({b.atom("clear", {v(x)}), b.atom("ontable", {v(x)}), b.atom("handempty", {})}),
-           {b.del("clear", {v(x)}), b.del("ontable", {v(x)}), b.del("handempty", {}),
-            b.add("holding", {v(x)})});
-  b.action("put-down", {x}, b.atom("holding", {v(x)}),
-           {b.del("holding", {v(x)}), b.add("clear", {v(x)}), b.add("handempty", {}),
-            b.add("ontable", {v(x)})});
-  b.action("stack", {x, y}, conj({b.atom("holding", {v(x)}), b.atom("clear", {v(y)})}),
-           {b.del("holding", {v(x)}), b.del("clear", {v(y)}), b.add("clear", {v(x)}),
-            b.add("handempty", {}), b.add("on", {v(x), v(y)})});
-  b.action("unstack", {x, y},
-           conj({b.atom("on", {v(x), v(y)}), b.atom("clear", {v(x)}), b.atom("handempty", {})}),
-           {b.add("holding", {v(x)}), b.add("clear", {v(y)}), b.del("clear", {v(x)}),
-            b.del("handempty", {}), b.del("on", {v(x), v(y)})});
-  b.init("clear", {"b1"});
-  b.init("ontable", {"b1"});
-  b.init("handempty", {});
+  TaskBuilder b = blocks({"b1"});
   b.goal(conj({b.atom("on", {b.obj("b1"), b.obj("b1")}), b.atom("ontable", {b.obj("b1")})}));
   GroundOptions plain_options;
   plain_options.mutex_pruning = false;

@@ -13,11 +13,13 @@
 #include "planner/normalize/normalize.h"
 #include "tests/planner/ground/ground_test_util.h"
 #include "tests/planner/ground/plan_replay.h"
+#include "tests/planner/ground/sample_tasks.h"
 #include "tests/planner/ground/task_builder.h"
 
 namespace fleetplan::planner {
 namespace {
 
+using testing::blocks;
 using testing::conj;
 using testing::TaskBuilder;
 using testing::v;
@@ -49,35 +51,6 @@ std::vector<std::vector<std::string>> group_names(const GroundTask& task,
   }
   std::sort(out.begin(), out.end());
   return out;
-}
-
-TaskBuilder blocks(const std::vector<std::string>& names) {
-  TaskBuilder b;
-  b.objects("object", names);
-  for (const char* p : {"holding", "clear", "ontable"}) b.predicate(p, {"object"});
-  b.predicate("on", {"object", "object"});
-  b.predicate("handempty", {});
-  auto x = b.var("?x", 0), y = b.var("?y", 1);
-  b.action("pick-up", {x},
-           conj({b.atom("clear", {v(x)}), b.atom("ontable", {v(x)}), b.atom("handempty", {})}),
-           {b.del("clear", {v(x)}), b.del("ontable", {v(x)}), b.del("handempty", {}),
-            b.add("holding", {v(x)})});
-  b.action("put-down", {x}, b.atom("holding", {v(x)}),
-           {b.del("holding", {v(x)}), b.add("clear", {v(x)}), b.add("handempty", {}),
-            b.add("ontable", {v(x)})});
-  b.action("stack", {x, y}, conj({b.atom("holding", {v(x)}), b.atom("clear", {v(y)})}),
-           {b.del("holding", {v(x)}), b.del("clear", {v(y)}), b.add("clear", {v(x)}),
-            b.add("handempty", {}), b.add("on", {v(x), v(y)})});
-  b.action("unstack", {x, y},
-           conj({b.atom("on", {v(x), v(y)}), b.atom("clear", {v(x)}), b.atom("handempty", {})}),
-           {b.add("holding", {v(x)}), b.add("clear", {v(y)}), b.del("clear", {v(x)}),
-            b.del("handempty", {}), b.del("on", {v(x), v(y)})});
-  for (const auto& n : names) {
-    b.init("clear", {n});
-    b.init("ontable", {n});
-  }
-  b.init("handempty", {});
-  return b;
 }
 
 TEST(Invariants, Blocksworld) {
