@@ -70,6 +70,10 @@ struct GroundTask {
   bool has_action_costs = false;  // false: every operator costs 1 (unit cost)
   // Names of the lifted task's objects, for printing.
   std::vector<std::string> object_names;
+  // Mutex groups (at most one fact of a group is true in any reachable state), each sorted;
+  // filled by the grounder (planner/ground/mutex_groups.h), empty when it does not compute them.
+  // Used by the landmark factory's interference test.
+  std::vector<std::vector<FactId>> mutex_groups;
 
   int num_facts() const { return static_cast<int>(facts.size()); }
   int num_operators() const { return static_cast<int>(operators.size()); }

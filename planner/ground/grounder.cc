@@ -71,6 +71,7 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
   compact(result);
   // Fact ids changed: instantiate the groups again on the final facts.
   if (options.mutex_pruning) s.mutex_groups = instantiate_mutex_groups(invariants, result);
+  result.mutex_groups = s.mutex_groups;
   s.ground_seconds = seconds_since(t1);
 
   for (const auto& w : s.warnings) spdlog::warn("{}", w.format());

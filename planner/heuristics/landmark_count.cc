@@ -5,11 +5,13 @@
 namespace fleetplan::planner {
 
 LandmarkCountHeuristic::LandmarkCountHeuristic(const GroundTask& task, CostType cost_type,
-                                               bool preferred_operators, bool reasonable_orderings)
+                                               bool preferred_operators, bool reasonable_orderings,
+                                               bool mutex_orderings)
     : task_(&task),
       preferred_operators_(preferred_operators),
       reasonable_orderings_(reasonable_orderings),
-      graph_(task, LandmarkGraphOptions{cost_type}),
+      graph_(task,
+             LandmarkGraphOptions{.cost_type = cost_type, .mutex_orderings = mutex_orderings}),
       words_(std::max(1, words_for_facts(graph_.size()))),
       scratch_(words_) {}
 

@@ -23,7 +23,8 @@ namespace fleetplan::planner {
 class LandmarkCountHeuristic : public Heuristic {
  public:
   LandmarkCountHeuristic(const GroundTask& task, CostType cost_type,
-                         bool preferred_operators = false, bool reasonable_orderings = true);
+                         bool preferred_operators = false, bool reasonable_orderings = true,
+                         bool mutex_orderings = false);
   int compute(const StateView& state, int state_id, std::vector<OperatorId>* preferred) override;
   std::string name() const override { return "lmcount"; }
   bool offers_preferred() const override { return preferred_operators_; }

@@ -8,9 +8,14 @@
 // Orderings: q -> p is natural when q is in p's label; greedy-necessary when q is in the
 // precondition of every first achiever of p (an achiever applicable in the relaxation before p
 // is reached). Greedy-necessary orderings tell which reached landmarks are needed again.
-// Reasonable orderings (Hoffmann, Porteous & Sebastia 2004), between goals only: p -> q when
-// every achiever of p, or of a greedy-necessary parent of p, deletes q, so reaching q first
-// wastes it. Without mutex groups the interference test is this delete test alone.
+// Reasonable orderings (Hoffmann, Porteous & Sebastia 2004) to a goal q: p -> q when achieving
+// p makes q false, so reaching q first wastes it. By default p is a goal too and the test is a
+// delete test: every achiever of p, or of a greedy-necessary parent of p, deletes q. With
+// LandmarkGraphOptions::mutex_orderings, as Fast Downward's reasonable_orders_hps, p is any
+// landmark and q may also be mutex (GroundTask::mutex_groups) with p, with a fact every
+// achiever of p adds, or with a greedy-necessary parent of p. That option is off by default:
+// measured, it loses parking (pfile09-033: 3.5 s -> timeout) and gains nowhere (see
+// bench/plan/README.md).
 #pragma once
 
 #include <vector>
@@ -29,7 +34,7 @@ struct Landmark {
   std::vector<int> natural_parents;         // landmark indices
   std::vector<int> greedy_necessary_parents;
   std::vector<int> greedy_necessary_children;
-  std::vector<int> reasonable_parents;  // goals to reach before this goal (see above)
+  std::vector<int> reasonable_parents;  // landmarks to reach before this goal (see above)
   int min_cost = 0;  // cheapest achiever under the graph's CostType (0 if true initially)
 };
 
@@ -38,6 +43,8 @@ struct LandmarkGraphOptions {
   // First achievers need one relaxed exploration per landmark; above this many
   // landmarks x relaxed-task size, every achiever counts as a first achiever.
   long long max_first_achiever_work = 200'000'000;
+  // Reasonable orderings from every landmark, with the mutex groups (see above).
+  bool mutex_orderings = false;
 };
 
 class LandmarkGraph {
@@ -54,7 +61,7 @@ class LandmarkGraph {
   int num_reasonable_orderings() const { return num_reasonable_; }
 
  private:
-  void add_reasonable_orderings(const GroundTask& task);
+  void add_reasonable_orderings(const GroundTask& task, bool mutex_orderings);
 
   std::vector<Landmark> landmarks_;
   std::vector<int> landmark_of_fact_;

@@ -1,5 +1,7 @@
 #include "planner/search/lazy_search.h"
 
+#include <algorithm>
+
 #include "planner/errors.h"
 #include "planner/search/open_list.h"
 #include "planner/search/search_control.h"
@@ -48,6 +50,7 @@ SearchResult LazySearch::search() {
     current_h = heuristics_.values();
     applicable.clear();
     model_.applicable_operators(state, applicable);
+    if (options_.operator_order_successors) std::sort(applicable.begin(), applicable.end());
     const long long g = space_[current].g, real_g = space_[current].real_g;
     for (OperatorId op : applicable) {
       if (real_g + task_.operators[op].cost >= options_.bound) continue;

@@ -63,6 +63,15 @@ bool lama_first(const GroundTask& task, int i, Phase& p) {
   return true;
 }
 
+// lama-first with successors in the successor generator's order (for comparison), see
+// SearchOptions::operator_order_successors.
+bool lama_first_trie(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  p.options.operator_order_successors = false;
+  return true;
+}
+
 // LAMA as published (2008/2011): the landmark heuristic marks preferred operators too.
 bool lama_first_lmpref(const GroundTask& task, int i, Phase& p) {
   if (i > 0) return false;
@@ -75,6 +84,15 @@ bool lama_first_unordered(const GroundTask& task, int i, Phase& p) {
   if (i > 0) return false;
   p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
   p.owned[1] = std::make_unique<LandmarkCountHeuristic>(task, CostType::kOne, false, false);
+  p.options.heuristics[1] = p.options.preferred[1] = p.owned[1].get();
+  return true;
+}
+
+// Reasonable orderings from every landmark, with the grounder's mutex groups (for comparison).
+bool lama_first_mutex(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  p.owned[1] = std::make_unique<LandmarkCountHeuristic>(task, CostType::kOne, false, true, true);
   p.options.heuristics[1] = p.options.preferred[1] = p.owned[1].get();
   return true;
 }
@@ -142,6 +160,10 @@ constexpr ConfigInfo kConfigs[] = {
      lama_first_lmpref},
     {"lama-first-unordered", "lama-first without reasonable orderings of the goals", false,
      lama_first_unordered},
+    {"lama-first-trie", "lama-first, successors in successor-generator (trie) order", false,
+     lama_first_trie},
+    {"lama-first-mutex", "lama-first with reasonable orderings from mutex groups (as FD's HPS)",
+     false, lama_first_mutex},
     {"lama",
      "anytime LAMA: lama-first, then lazy weighted A* w=5,3,2,1, better plans until the "
      "time limit",

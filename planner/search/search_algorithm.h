@@ -43,6 +43,14 @@ struct SearchOptions {
   int bound = std::numeric_limits<int>::max();
   int boost = 1000;  // priority bonus of the preferred open lists on progress (LAMA)
   bool reopen_closed = false;
+  // Lazy search: insert a state's successors in ascending operator id order (the grounder's
+  // schema order, as Fast Downward's) rather than the successor generator's trie order. Ties
+  // are broken first-in first-out, so this decides which equally good successor is tried
+  // first. In childsnack (IPC 2014) the trie order tries the plain make/serve actions before
+  // the gluten-free ones and wastes gluten-free ingredients, dead ends h^FF cannot see: with
+  // this order lama-first solves p05 in 197 expansions instead of timing out. On by default;
+  // config lama-first-trie turns it off for comparison.
+  bool operator_order_successors = true;
   // Open list key: greedy orders by h alone; otherwise by g + weight * h, ties by h.
   bool greedy = true;
   int weight = 1;

@@ -12,7 +12,8 @@ auction:
 
 pddl:
   domain: ../../domains/waypoints/domain.pddl
-  planner: {search: lama-first, time_limit: 30}
+  # Tasks this small are planned optimally (lama-first's patrol passes wp0 once more).
+  planner: {search: astar-lmcut, time_limit: 30}
   actions:
     goto_waypoint: {capability: move, location: "?to", duration: 0}
     undock: {capability: move, duration: 0.5}

@@ -142,5 +142,82 @@ TEST(LandmarkCount, PreferredOperatorsAreApplicableAchievers) {
   EXPECT_EQ(preferred, (std::vector<OperatorId>{1, 2}));
 }
 
+// With mutex_orderings: reasonable orderings from any landmark to a goal, and mutex groups in
+// the interference test.
+// A robot at a goes a -> c -> b and works at b; goals {done, at-a}. The delete test: the
+// achiever of at-c deletes at-a (at-c -> at-a), and at-c is a greedy-necessary parent of at-b
+// (at-b -> at-a). Nothing that done needs deletes at-a, though: only the group
+// {at-a, at-b, at-c} shows that done's greedy-necessary parent at-b makes at-a false, so
+// done -> at-a as well (at-a, true initially, is needed again after all three).
+TEST(LandmarkGraph, MutexGroupsGiveReasonableOrderings) {
+  testing::TaskBuilder b;
+  const FactId at_a = b.fact("at a"), at_b = b.fact("at b"), at_c = b.fact("at c"),
+               done = b.fact("done");
+  b.op("go a c", {at_a}, {at_c}, {at_a});
+  b.op("go c b", {at_c}, {at_b}, {at_c});
+  b.op("go b a", {at_b}, {at_a}, {at_b});
+  b.op("work", {at_b}, {done});
+  b.init({at_a});
+  b.goal({done, at_a});
+  GroundTask task = b.build();
+  LandmarkGraphOptions options;
+  {
+    // By default only goals are ordered, with the delete test: nothing here.
+    const LandmarkGraph graph(task, options);
+    EXPECT_EQ(graph.num_reasonable_orderings(), 0);
+  }
+  options.mutex_orderings = true;
+  {
+    const LandmarkGraph graph(task, options);
+    ASSERT_EQ(graph.size(), 4);
+    EXPECT_EQ(graph.num_reasonable_orderings(), 2);
+    std::vector<int> parents = graph.landmarks()[graph.find(at_a)].reasonable_parents;
+    std::sort(parents.begin(), parents.end());
+    std::vector<int> expected{graph.find(at_b), graph.find(at_c)};
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(parents, expected);
+  }
+  task.mutex_groups = {{at_a, at_b, at_c}};
+  const LandmarkGraph graph(task, options);
+  ASSERT_EQ(graph.size(), 4);
+  EXPECT_EQ(graph.num_reasonable_orderings(), 3);
+  std::vector<int> parents = graph.landmarks()[graph.find(at_a)].reasonable_parents;
+  std::sort(parents.begin(), parents.end());
+  std::vector<int> expected{graph.find(at_b), graph.find(at_c), graph.find(done)};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(parents, expected);
+  EXPECT_TRUE(graph.landmarks()[graph.find(done)].reasonable_parents.empty());
+
+  // Landmark count along a -> c -> a (back too early): at-a is not accepted again before at-b
+  // and done, so it still counts: h = at-b + done + at-a = 3 (at-c was reached).
+  LandmarkCountHeuristic h(task, CostType::kOne, false, true, true);
+  const auto s0 = pack(task, {at_a}), s1 = pack(task, {at_c}), s2 = pack(task, {at_b});
+  h.notify_initial_state(StateView(s0), 0);
+  EXPECT_EQ(h.compute(StateView(s0), 0, nullptr), 3);  // at-c, at-b, done
+  h.notify_transition(0, 0, StateView(s1), 1);
+  EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), 3);  // at-b, done, at-a (a goal, lost)
+  h.notify_transition(1, 1, StateView(s2), 2);
+  EXPECT_EQ(h.compute(StateView(s2), 2, nullptr), 2);  // done, at-a
+}
+
+// Dead end from the landmark heuristic: a goal true initially that an operator deletes and
+// nothing adds must be reached again and cannot be; h^FF would see it too, but landmark count
+// alone proves it.
+TEST(LandmarkCount, LostGoalWithoutAchieverIsADeadEnd) {
+  testing::TaskBuilder b;
+  const FactId keep = b.fact("intact"), g = b.fact("g");
+  b.op("break", {keep}, {}, {keep});
+  b.op("reach", {}, {g});
+  b.init({keep});
+  b.goal({keep, g});
+  const GroundTask task = b.build();
+  LandmarkCountHeuristic h(task, CostType::kOne);
+  const auto s0 = pack(task, {keep}), s1 = pack(task, {});
+  h.notify_initial_state(StateView(s0), 0);
+  EXPECT_EQ(h.compute(StateView(s0), 0, nullptr), 1);  // g
+  h.notify_transition(0, 0, StateView(s1), 1);
+  EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), kDeadEnd);
+}
+
 }  // namespace
 }  // namespace fleetplan::planner
