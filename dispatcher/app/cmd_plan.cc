@@ -31,8 +31,14 @@ int run_temporal_plan(const std::string& domain_file, const std::string& problem
   options.search.time_limit_seconds = time_limit;
   std::vector<planner::Diagnostic> warnings;
   spdlog::info("Temporal domain (durative actions): temporal planner");
-  const auto result =
-      planner::temporal::plan_temporal_files(domain_file, problem_file, options, &warnings);
+  planner::temporal::TemporalFileResult result;
+  try {
+    result = planner::temporal::plan_temporal_files(domain_file, problem_file, options, &warnings);
+  } catch (...) {
+    // The front end's warnings (an object declared with two types) matter most when it fails.
+    for (const auto& w : warnings) std::cerr << w.format() << "\n";
+    throw;
+  }
   for (const auto& w : warnings) std::cerr << w.format() << "\n";
   const std::string text = planner::temporal::format_temporal_plan(result.plan) +
                            fmt::format("; makespan = {:.3f}\n", result.plan.makespan());

@@ -6,11 +6,13 @@ add_library(fleetplan_temporal
   search_node.cc
   temporal_files.cc
   reschedule.cc
+  reschedule_files.cc
   temporal_plan.cc
   temporal_search.cc
   temporal_validator.cc
 )
 target_link_libraries(fleetplan_temporal
-  PUBLIC fleetplan_pddl fleetplan_ground fleetplan_heuristics fleetplan_planner_core
-  PRIVATE spdlog::spdlog fleetplan_warnings)
+  PUBLIC fleetplan_pddl fleetplan_ground fleetplan_heuristics fleetplan_validate
+    fleetplan_planner_core
+  PRIVATE spdlog::spdlog yaml-cpp fleetplan_warnings)
 target_link_libraries(fleetplan_planner INTERFACE fleetplan_temporal)

@@ -4,7 +4,9 @@
 // checking; this file only takes the durative actions and timed initial literals out of the
 // AST, splits the timed conditions and effects by when they apply, and hands each part to the
 // same builders.
+#include <algorithm>
 #include <boost/variant/get.hpp>
+#include <set>
 #include <string>
 
 #include "planner/pddl/build_context.h"
@@ -266,6 +268,57 @@ void add_static_invariants_to_starts(LiftedTemporalTask& out) {
   }
 }
 
+// An object declared again with another type (temporal-machine-shop: `kiln0 - kiln8` and
+// `kiln0 - kiln20`). VAL and OPTIC read it as one object of both types; the LiftedTask has one
+// type per object, so the later declarations leave the problem here and the object joins the
+// other types' objects_of_type (what the grounder and the validators enumerate and check).
+struct Redeclared {
+  ast::Name name;    // a copy: its position tag still points into the problem file
+  std::string type;  // lower-case; "object" when untyped
+};
+
+std::vector<Redeclared> drop_redeclared_objects(ast::Problem& problem) {
+  std::vector<Redeclared> out;
+  std::set<std::string> seen;
+  for (ast::TypedNames& group : problem.objects) {
+    const std::string type = group.type && !group.type->names.empty()
+                                 ? pddl::lower(group.type->names.front().text)
+                                 : "object";
+    std::vector<ast::Name> kept;
+    for (const ast::Name& n : group.names) {
+      if (seen.insert(pddl::lower(n.text)).second) {
+        kept.push_back(n);
+      } else {
+        out.push_back({n, type});
+      }
+    }
+    group.names = std::move(kept);
+  }
+  std::erase_if(problem.objects, [](const ast::TypedNames& g) { return g.names.empty(); });
+  return out;
+}
+
+void add_redeclared_types(const std::vector<Redeclared>& redeclared, pddl::BuildContext& context) {
+  LiftedTask& task = context.task;
+  for (const Redeclared& r : redeclared) {
+    const std::string name = pddl::lower(r.name.text);
+    const int object = task.find_object(name);
+    const int type = task.find_type(r.type);
+    if (object < 0 || type < 0) context.error(r.name, "undefined type '" + r.type + "'");
+    if (task.objects[object].is_constant || task.is_subtype(task.objects[object].type, type)) {
+      context.error(r.name, "duplicate object '" + name + "'");
+    }
+    context.warn(r.name, "object '" + name + "' declared again, with type " + r.type +
+                             ": it is of both types " + task.types[task.objects[object].type].name +
+                             " and " + r.type + ", as VAL and OPTIC read it");
+    for (int t = type; t >= 0; t = task.types[t].parent) {
+      auto& members = task.objects_of_type[t];
+      const auto at = std::lower_bound(members.begin(), members.end(), object);
+      if (at == members.end() || *at != object) members.insert(at, object);
+    }
+  }
+}
+
 }  // namespace
 
 LiftedTemporalTask build_temporal_task(const ast::Domain& domain, const ast::Problem& problem,
@@ -282,6 +335,7 @@ LiftedTemporalTask build_temporal_task(const ast::Domain& domain, const ast::Pro
   for (const auto& a : domain.durative_actions) build_durative(a, out, context);
 
   ast::Problem untimed = problem;
+  const std::vector<Redeclared> redeclared = drop_redeclared_objects(untimed);
   untimed.init.clear();
   std::vector<const ast::TimedInitialLiteral*> timed;
   for (const auto& element : problem.init) {
@@ -295,6 +349,7 @@ LiftedTemporalTask build_temporal_task(const ast::Domain& domain, const ast::Pro
   for (const auto* til : timed) build_timed_literal(*til, out, context);
   add_static_invariants_to_starts(out);
   out.task.index_objects_by_type();
+  add_redeclared_types(redeclared, context);
   return out;
 }
 

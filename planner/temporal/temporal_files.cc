@@ -54,8 +54,7 @@ TemporalValidationReport validate_temporal_files(const std::string& domain_file,
                                                  const std::string& plan_file, bool strict,
                                                  std::vector<Diagnostic>* warnings) {
   const LiftedTemporalTask lifted = load_checked(domain_file, problem_file, strict, warnings);
-  const GroundTemporalTask ground = ground_temporal(lifted, {.remove_irrelevant = false});
-  return validate_temporal_plan(ground, read_temporal_plan_file(plan_file));
+  return validate_temporal_plan(lifted, read_temporal_plan_file(plan_file));
 }
 
 }  // namespace fleetplan::planner::temporal

@@ -40,8 +40,7 @@ TemporalFileResult plan_temporal_files(const std::string& domain_file,
                                        const TemporalFileOptions& options,
                                        std::vector<Diagnostic>* warnings);
 
-// Parse, ground without relevance pruning (so an irrelevant step is still checked) and
-// validate the plan file.
+// Parse and validate the plan file on the lifted task (no grounding).
 TemporalValidationReport validate_temporal_files(const std::string& domain_file,
                                                  const std::string& problem_file,
                                                  const std::string& plan_file, bool strict,

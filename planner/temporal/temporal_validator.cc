@@ -4,6 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+
+#include "planner/validate/axiom_evaluator.h"
+#include "planner/validate/formula_evaluator.h"
+#include "planner/validate/formula_printer.h"
+#include "planner/validate/world_state.h"
 
 namespace fleetplan::planner::temporal {
 
@@ -12,51 +18,89 @@ namespace {
 // Plans print durations with three decimals: accept half a millisecond of rounding.
 constexpr double kDurationSlack = 0.0005;
 
+using Violation = TemporalViolation;
+using Kind = TemporalViolation::Kind;
+
 struct Event {
   enum class Type { kStart, kEnd, kInstant, kTimedLiteral };
   Type type = Type::kInstant;
   double time = 0;
-  int step = -1;  // plan step, -1 for a timed literal
-  OperatorId op = -1;
-  int durative = -1;
+  int step = -1;     // plan step, -1 for a timed literal
+  int action = -1;   // snap or instantaneous schema of the LiftedTask
   int literal = -1;  // index into timed_literals
 };
 
-using Violation = TemporalViolation;
+// An atom some event reads; -1 stands for a variable a quantifier binds (any object).
+using AtomPattern = GroundAtom;
 
-std::string literal_name(const GroundTask& task, FactId f, bool negated) {
-  return negated ? "(not " + task.facts[f].name + ")" : task.facts[f].name;
+bool matches(const AtomPattern& pattern, const GroundAtom& atom) {
+  if (pattern.predicate != atom.predicate || pattern.args.size() != atom.args.size()) return false;
+  for (std::size_t i = 0; i < atom.args.size(); ++i) {
+    if (pattern.args[i] >= 0 && pattern.args[i] != atom.args[i]) return false;
+  }
+  return true;
 }
 
-std::vector<std::string> unmet(const GroundTask& task, const Condition& c,
-                               const std::vector<char>& state) {
-  std::vector<std::string> out;
-  for (FactId f : c.pos) {
-    if (!state[f]) out.push_back(literal_name(task, f, false));
+// The state as formulas see it: basic atoms plus, when the task has axioms, derived ones.
+class StateView {
+ public:
+  StateView(const LiftedTask& task, FormulaEvaluator& eval)
+      : has_axioms_(!task.axioms.empty()), axioms_(task, eval) {}
+  const AtomSet& of(const AtomSet& basic) {
+    if (!has_axioms_) return basic;
+    full_ = basic;
+    axioms_.extend(full_);
+    return full_;
   }
-  for (FactId f : c.neg) {
-    if (state[f]) out.push_back(literal_name(task, f, true));
-  }
-  return out;
-}
+
+ private:
+  bool has_axioms_;
+  AxiomEvaluator axioms_;
+  AtomSet full_;
+};
 
 class Validator {
  public:
-  Validator(const GroundTemporalTask& task, const TemporalPlan& plan,
+  Validator(const LiftedTemporalTask& task, const TemporalPlan& plan,
             const TemporalValidateOptions& options)
-      : t_(task), task_(task.task), plan_(plan), options_(options) {}
+      : t_(task),
+        task_(task.task),
+        plan_(plan),
+        options_(options),
+        eval_(task.task),
+        view_(task.task, eval_) {}
 
   TemporalValidationReport run();
 
  private:
-  std::optional<Violation> collect_events();
+  std::optional<Violation> resolve_steps();
+  std::optional<Violation> resolve_arguments(int step, int action);
+  std::optional<Violation> check_duration(int step, int durative);
   std::optional<Violation> happening(std::size_t begin, std::size_t end);
-  const Condition* condition_of(const Event& e) const {
-    return e.type == Event::Type::kTimedLiteral ? nullptr : &task_.operators[e.op].precondition;
+  std::optional<Violation> interference(std::size_t begin, std::size_t end, const AtomSet& state);
+
+  // What an event needs to hold: the at-start part of a start (with the static over-all
+  // conjuncts, which hold at the start iff they hold throughout), only the at-end part of an
+  // end (over-all conditions hold on the open interval, not at its end point).
+  const Formula* condition_of(const Event& e) const {
+    if (e.type == Event::Type::kTimedLiteral) return nullptr;
+    const Formula& pre = task_.actions[e.action].precondition;
+    if (e.type == Event::Type::kEnd) return &pre.children.at(2);
+    return &pre;
   }
-  // Facts an event may add and delete.
-  void writes(const Event& e, std::vector<FactId>& adds, std::vector<FactId>& dels) const;
-  Violation at_step(Violation::Kind kind, int step, double time) const {
+  // The event's effects in `state`; the running-* bookkeeping of the snap compilation is left
+  // out: this validator tracks open actions itself.
+  void effects_of(const Event& e, const AtomSet& state, std::vector<GroundAtom>& adds,
+                  std::vector<GroundAtom>& dels);
+  void reads_of(const Event& e, std::vector<AtomPattern>& out) const;
+  void collect_reads(const Formula& f, const std::vector<int>& binding,
+                     std::vector<AtomPattern>& out) const;
+  std::vector<int> binding_of(const Event& e) const {
+    return e.step >= 0 ? bindings_[e.step] : std::vector<int>(eval_.max_slots(), -1);
+  }
+  std::string atom_name(const GroundAtom& g) const { return to_string(task_, g); }
+
+  Violation at_step(Kind kind, int step, double time) const {
     Violation v;
     v.kind = kind;
     v.step = step;
@@ -68,86 +112,232 @@ class Validator {
     return v;
   }
 
-  const GroundTemporalTask& t_;
-  const GroundTask& task_;
+  const LiftedTemporalTask& t_;
+  const LiftedTask& task_;
   const TemporalPlan& plan_;
   const TemporalValidateOptions& options_;
+  FormulaEvaluator eval_;
+  StateView view_;
+  std::vector<bool> bookkeeping_;  // per predicate: a running-* atom
   std::vector<Event> events_;
-  std::vector<char> state_;
-  std::vector<int> open_;  // plan steps of running durative actions
-  std::vector<int> durative_of_step_;
+  std::vector<std::vector<int>> bindings_;  // per plan step: parameters bound, the rest -1
+  std::vector<int> durative_of_step_;       // index into t_.durative, or -1
+  std::vector<int> open_;                   // plan steps of running durative actions
+  AtomSet state_;
 };
 
-void Validator::writes(const Event& e, std::vector<FactId>& adds, std::vector<FactId>& dels) const {
-  adds.clear();
-  dels.clear();
-  if (e.type == Event::Type::kTimedLiteral) {
-    const GroundTimedLiteral& l = t_.timed_literals[e.literal];
-    (l.is_add ? adds : dels).push_back(l.fact);
-    return;
+std::optional<Violation> Validator::resolve_arguments(int step, int action) {
+  const TemporalStep& s = plan_.steps[step];
+  const Action& a = task_.actions[action];
+  std::vector<int>& binding = bindings_[step];
+  binding.assign(eval_.max_slots(), -1);
+  const auto unknown = [&](std::string why) {
+    Violation v = at_step(Kind::kUnknownAction, step, s.time);
+    v.details = {std::move(why)};
+    return v;
+  };
+  if (s.args.size() != a.parameters.size()) {
+    return unknown(fmt::format("{} takes {} argument(s), the step gives {}", s.action,
+                               a.parameters.size(), s.args.size()));
   }
-  for (const GroundEffect& eff : task_.operators[e.op].effects) {
-    (eff.is_add ? adds : dels).push_back(eff.fact);
+  for (std::size_t j = 0; j < s.args.size(); ++j) {
+    const int o = task_.find_object(s.args[j]);
+    if (o < 0) return unknown("unknown object " + s.args[j]);
+    const Variable& parameter = a.parameters[j];
+    // objects_of_type, not the declared type: an object declared with two types
+    // (build_temporal.cc) fits both.
+    const bool fits = std::any_of(parameter.types.begin(), parameter.types.end(), [&](int t) {
+      return std::binary_search(task_.objects_of_type[t].begin(), task_.objects_of_type[t].end(),
+                                o);
+    });
+    if (!parameter.types.empty() && !fits) {
+      return unknown(fmt::format("argument {} ({}) is of type {}, which {} does not fit", j + 1,
+                                 s.args[j], task_.types[task_.objects[o].type].name,
+                                 parameter.name));
+    }
+    binding[parameter.slot] = o;
   }
+  return std::nullopt;
 }
 
-std::optional<Violation> Validator::collect_events() {
-  using Kind = Violation::Kind;
+std::optional<Violation> Validator::check_duration(int step, int durative) {
+  const TemporalStep& s = plan_.steps[step];
+  const DurativeSchema& schema = t_.durative[durative];
+  if (!s.duration) return at_step(Kind::kMissingDuration, step, s.time);
+  const auto bound = [&](const std::optional<NumericExpression>& e, double fallback,
+                         std::string* missing) -> std::optional<double> {
+    if (!e) return fallback;
+    GroundAtom application;
+    std::vector<int> binding = bindings_[step];
+    const auto value = eval_.evaluate(*e, binding, &application);
+    if (!value) {
+      std::string text = "(" + task_.functions[application.predicate].name;
+      for (int a : application.args) text += " " + task_.objects[a].name;
+      *missing = text + ")";
+    }
+    return value;
+  };
+  std::string missing;
+  const auto lo = bound(schema.min_duration, 0, &missing);
+  const auto hi = bound(schema.max_duration, kUnbounded, &missing);
+  const double d = *s.duration;
+  if (!lo || !hi) {
+    Violation v = at_step(Kind::kBadDuration, step, s.time);
+    v.details = {fmt::format("duration {:.3f}", d),
+                 "the duration uses " + missing + ", which :init does not define"};
+    return v;
+  }
+  if (d < *lo - kDurationSlack || d > *hi + kDurationSlack) {
+    Violation v = at_step(Kind::kBadDuration, step, s.time);
+    v.details = {fmt::format("duration {:.3f}", d),
+                 std::isinf(*hi) ? fmt::format("required >= {:.3f}", *lo)
+                                 : fmt::format("required in [{:.3f}, {:.3f}]", *lo, *hi)};
+    return v;
+  }
+  return std::nullopt;
+}
+
+std::optional<Violation> Validator::resolve_steps() {
+  std::unordered_map<std::string, int> durative, instant;
+  for (int d = 0; d < static_cast<int>(t_.durative.size()); ++d) durative[t_.durative[d].name] = d;
+  for (int a = 0; a < static_cast<int>(task_.actions.size()); ++a) {
+    if (t_.role[a] == LiftedTemporalTask::Role::kInstant) instant[task_.actions[a].name] = a;
+  }
+  bindings_.resize(plan_.steps.size());
   durative_of_step_.assign(plan_.steps.size(), -1);
-  for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
-    const TemporalStep& step = plan_.steps[i];
-    const int s = static_cast<int>(i);
-    const std::string name = step.to_string();
-    if (const int d = t_.find_durative(name); d >= 0) {
-      const GroundDurativeAction& a = t_.actions[d];
-      if (!step.duration) return at_step(Kind::kMissingDuration, s, step.time);
-      const double duration = *step.duration;
-      if (duration < a.min_duration - kDurationSlack ||
-          duration > a.max_duration + kDurationSlack) {
-        Violation v = at_step(Kind::kBadDuration, s, step.time);
-        v.details = {fmt::format("duration {:.3f}", duration),
-                     std::isinf(a.max_duration) ? fmt::format("required >= {:.3f}", a.min_duration)
-                                                : fmt::format("required in [{:.3f}, {:.3f}]",
-                                                              a.min_duration, a.max_duration)};
-        return v;
-      }
-      durative_of_step_[i] = d;
-      events_.push_back({Event::Type::kStart, step.time, s, a.start, d, -1});
-      events_.push_back({Event::Type::kEnd, step.time + duration, s, a.end, d, -1});
-    } else if (const OperatorId op = t_.find_instant(name); op >= 0) {
-      events_.push_back({Event::Type::kInstant, step.time, s, op, -1, -1});
+  for (int s = 0; s < static_cast<int>(plan_.steps.size()); ++s) {
+    const TemporalStep& step = plan_.steps[s];
+    if (const auto d = durative.find(step.action); d != durative.end()) {
+      const DurativeSchema& schema = t_.durative[d->second];
+      if (auto v = resolve_arguments(s, schema.start_action)) return v;
+      if (auto v = check_duration(s, d->second)) return v;
+      durative_of_step_[s] = d->second;
+      events_.push_back({Event::Type::kStart, step.time, s, schema.start_action, -1});
+      events_.push_back({Event::Type::kEnd, step.time + *step.duration, s, schema.end_action, -1});
+    } else if (const auto a = instant.find(step.action); a != instant.end()) {
+      if (auto v = resolve_arguments(s, a->second)) return v;
+      events_.push_back({Event::Type::kInstant, step.time, s, a->second, -1});
     } else {
       Violation v = at_step(Kind::kUnknownAction, s, step.time);
-      v.details = {"no ground action " + name +
-                   " is reachable (unknown name, wrong arguments or statically false "
-                   "condition)"};
+      v.details = {"the domain has no action " + step.action};
       return v;
     }
   }
-  for (std::size_t i = 0; i < t_.timed_literals.size(); ++i) {
-    events_.push_back(
-        {Event::Type::kTimedLiteral, t_.timed_literals[i].time, -1, -1, -1, static_cast<int>(i)});
+  for (int i = 0; i < static_cast<int>(t_.timed_literals.size()); ++i) {
+    events_.push_back({Event::Type::kTimedLiteral, t_.timed_literals[i].time, -1, -1, i});
   }
   std::stable_sort(events_.begin(), events_.end(),
                    [](const Event& a, const Event& b) { return a.time < b.time; });
   return std::nullopt;
 }
 
+void Validator::effects_of(const Event& e, const AtomSet& state, std::vector<GroundAtom>& adds,
+                           std::vector<GroundAtom>& dels) {
+  if (e.type == Event::Type::kTimedLiteral) {
+    const LiftedTimedLiteral& l = t_.timed_literals[e.literal];
+    (l.negated ? dels : adds).push_back(l.atom);
+    return;
+  }
+  std::vector<int> binding = binding_of(e);
+  for (const Effect& effect : task_.actions[e.action].effects) {
+    if (bookkeeping_[effect.atom.predicate]) continue;
+    eval_.search(effect.variables, {}, binding, state, [&] {
+      if (eval_.holds(effect.condition, binding, state)) {
+        (effect.negated ? dels : adds).push_back(eval_.instantiate(effect.atom, binding));
+      }
+      return false;
+    });
+  }
+}
+
+void Validator::collect_reads(const Formula& f, const std::vector<int>& binding,
+                              std::vector<AtomPattern>& out) const {
+  if (f.kind == Formula::Kind::kAtom) {
+    AtomPattern p{f.atom.predicate, {}};
+    for (const Term& t : f.atom.args)
+      p.args.push_back(t.is_variable() ? binding[t.index] : t.index);
+    out.push_back(std::move(p));
+  }
+  for (const Formula& child : f.children) collect_reads(child, binding, out);
+}
+
+void Validator::reads_of(const Event& e, std::vector<AtomPattern>& out) const {
+  out.clear();
+  const Formula* condition = condition_of(e);
+  if (condition == nullptr) return;
+  const std::vector<int> binding = binding_of(e);
+  collect_reads(*condition, binding, out);
+  for (const Effect& effect : task_.actions[e.action].effects) {
+    collect_reads(effect.condition, binding, out);
+  }
+  // The over-all condition counts as read at both ends, as POPF orders its threats: a
+  // happening that changes it must be at least epsilon before the start or after the end.
+  if (e.type == Event::Type::kStart || e.type == Event::Type::kEnd) {
+    collect_reads(t_.durative[durative_of_step_[e.step]].over_all, binding, out);
+  }
+}
+
+// PDDL 2.1 non-interference: within one happening no event may add or delete what another one
+// reads, nor add what another one deletes.
+std::optional<Violation> Validator::interference(std::size_t begin, std::size_t end,
+                                                 const AtomSet& state) {
+  if (end - begin < 2) return std::nullopt;
+  const std::size_t n = end - begin;
+  std::vector<std::vector<GroundAtom>> adds(n), dels(n);
+  std::vector<std::vector<AtomPattern>> reads(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    effects_of(events_[begin + i], state, adds[i], dels[i]);
+    reads_of(events_[begin + i], reads[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      std::optional<GroundAtom> clash;
+      for (const auto* written : {&adds[i], &dels[i]}) {
+        for (const GroundAtom& g : *written) {
+          for (const AtomPattern& p : reads[j]) {
+            if (!clash && matches(p, g)) clash = g;
+          }
+        }
+      }
+      for (const GroundAtom& g : adds[i]) {
+        if (!clash && std::find(dels[j].begin(), dels[j].end(), g) != dels[j].end()) clash = g;
+      }
+      if (!clash) continue;
+      const Event& a = events_[begin + i];
+      const Event& b = events_[begin + j];
+      const Event& first = a.step >= 0 ? a : b;
+      const Event& second = &first == &a ? b : a;
+      Violation v = at_step(Kind::kMutexHappening, first.step, first.time);
+      v.details = {second.step >= 0 ? "interferes with step " + std::to_string(second.step + 1) +
+                                          " " + plan_.steps[second.step].to_string()
+                                    : "interferes with a timed initial literal",
+                   fmt::format("at {:.3f} and {:.3f}, closer than {}", first.time, second.time,
+                               options_.tolerance),
+                   "on " + atom_name(*clash)};
+      return v;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Violation> Validator::happening(std::size_t begin, std::size_t end) {
-  using Kind = Violation::Kind;
+  const AtomSet& current = view_.of(state_);
   // Conditions, in the state before the happening.
   for (std::size_t i = begin; i < end; ++i) {
     const Event& e = events_[i];
     if (e.type == Event::Type::kTimedLiteral) continue;
-    if (e.type == Event::Type::kStart && state_[t_.actions[e.durative].running]) {
-      return at_step(Kind::kSelfOverlap, e.step, e.time);
+    if (e.type == Event::Type::kStart) {
+      for (int other : open_) {
+        if (durative_of_step_[other] == durative_of_step_[e.step] &&
+            bindings_[other] == bindings_[e.step]) {
+          return at_step(Kind::kSelfOverlap, e.step, e.time);
+        }
+      }
     }
-    std::vector<std::string> missing = unmet(task_, *condition_of(e), state_);
-    if (e.type == Event::Type::kEnd) {
-      // The bookkeeping fact is the planner's, not the user's: never report it.
-      const std::string running = task_.facts[t_.actions[e.durative].running].name;
-      std::erase(missing, running);
-    }
+    std::vector<int> binding = binding_of(e);
+    std::vector<std::string> missing =
+        explain_false(task_, eval_, *condition_of(e), binding, current);
     if (!missing.empty()) {
       Violation v = at_step(e.type == Event::Type::kStart ? Kind::kStartCondition
                             : e.type == Event::Type::kEnd ? Kind::kEndCondition
@@ -157,66 +347,23 @@ std::optional<Violation> Validator::happening(std::size_t begin, std::size_t end
       return v;
     }
   }
-  // Interference between simultaneous events.
-  std::vector<FactId> adds, dels;
-  for (std::size_t i = begin; i < end; ++i) {
-    writes(events_[i], adds, dels);
-    for (std::size_t j = begin; j < end; ++j) {
-      if (i == j) continue;
-      const Event& other = events_[j];
-      std::optional<FactId> clash;
-      if (const Condition* c = condition_of(other)) {
-        // PDDL 2.1 non-interference: no event may add or delete what another one reads.
-        for (const auto* written : {&adds, &dels}) {
-          for (FactId f : *written) {
-            if (std::binary_search(c->pos.begin(), c->pos.end(), f) ||
-                std::binary_search(c->neg.begin(), c->neg.end(), f)) {
-              clash = f;
-            }
-          }
-        }
-      }
-      std::vector<FactId> other_adds, other_dels;
-      writes(other, other_adds, other_dels);
-      for (FactId f : adds) {
-        if (std::find(other_dels.begin(), other_dels.end(), f) != other_dels.end()) clash = f;
-      }
-      if (!clash) continue;
-      const Event& first = events_[i].step >= 0 ? events_[i] : other;
-      const Event& second = &first == &other ? events_[i] : other;
-      Violation v = at_step(Kind::kMutexHappening, first.step, first.time);
-      v.details = {second.step >= 0 ? "interferes with step " + std::to_string(second.step + 1) +
-                                          " " + plan_.steps[second.step].to_string()
-                                    : "interferes with a timed initial literal",
-                   fmt::format("at {:.3f} and {:.3f}, closer than {}", first.time, second.time,
-                               options_.tolerance),
-                   "on " + task_.facts[*clash].name};
-      return v;
-    }
-  }
+  if (auto v = interference(begin, end, current)) return v;
   // Effects: conditions on the old state, deletes before adds.
-  const std::vector<char> before = state_;
-  std::vector<FactId> to_add, to_delete;
+  std::vector<GroundAtom> adds, dels;
   for (std::size_t i = begin; i < end; ++i) {
     const Event& e = events_[i];
-    if (e.type == Event::Type::kTimedLiteral) {
-      const GroundTimedLiteral& l = t_.timed_literals[e.literal];
-      (l.is_add ? to_add : to_delete).push_back(l.fact);
-      continue;
-    }
-    for (const GroundEffect& eff : task_.operators[e.op].effects) {
-      if (!unmet(task_, eff.condition, before).empty()) continue;
-      (eff.is_add ? to_add : to_delete).push_back(eff.fact);
-    }
+    effects_of(e, current, adds, dels);
     if (e.type == Event::Type::kStart) open_.push_back(e.step);
     if (e.type == Event::Type::kEnd) std::erase(open_, e.step);
   }
-  for (FactId f : to_delete) state_[f] = 0;
-  for (FactId f : to_add) state_[f] = 1;
+  for (const GroundAtom& g : dels) state_.erase(g);
+  for (GroundAtom& g : adds) state_.insert(std::move(g));
   // Invariants of the actions open across the next interval.
+  const AtomSet& after = view_.of(state_);
   for (int step : open_) {
-    const GroundDurativeAction& a = t_.actions[durative_of_step_[step]];
-    std::vector<std::string> missing = unmet(task_, a.invariant, state_);
+    std::vector<int> binding = bindings_[step];
+    std::vector<std::string> missing =
+        explain_false(task_, eval_, t_.durative[durative_of_step_[step]].over_all, binding, after);
     if (!missing.empty()) {
       Violation v = at_step(Kind::kInvariant, step, events_[begin].time);
       v.details = std::move(missing);
@@ -229,15 +376,16 @@ std::optional<Violation> Validator::happening(std::size_t begin, std::size_t end
 TemporalValidationReport Validator::run() {
   TemporalValidationReport report;
   report.makespan = plan_.makespan();
-  if (task_.num_axiom_layers > 0 || !task_.axioms.empty()) {
-    throw UnsupportedFeature({}, "derived predicates in temporal tasks are not supported yet");
+  bookkeeping_.assign(task_.predicates.size(), false);
+  for (const DurativeSchema& schema : t_.durative) {
+    // The start snap's last effect adds its running-* atom (build_temporal.cc).
+    bookkeeping_[task_.actions[schema.start_action].effects.back().atom.predicate] = true;
   }
-  if (auto v = collect_events()) {
+  if (auto v = resolve_steps()) {
     report.failure = std::move(v);
     return report;
   }
-  state_.assign(task_.facts.size(), 0);
-  for (FactId f : task_.initial_state) state_[f] = 1;
+  state_ = initial_state(task_);
   // Happenings: maximal runs of events closer than the tolerance to the run's first event. The
   // slack keeps 60.001 - 60.000 (a little less than 0.001 in binary) a separate happening.
   const double same = options_.tolerance - 1e-6;
@@ -253,10 +401,12 @@ TemporalValidationReport Validator::run() {
     begin = end;
   }
   if (options_.check_goal) {
-    std::vector<std::string> missing = unmet(task_, task_.goal, state_);
+    std::vector<int> binding(eval_.max_slots(), -1);
+    std::vector<std::string> missing =
+        explain_false(task_, eval_, task_.goal, binding, view_.of(state_));
     if (!missing.empty()) {
       Violation v;
-      v.kind = Violation::Kind::kUnmetGoal;
+      v.kind = Kind::kUnmetGoal;
       v.time = report.makespan;
       v.details = std::move(missing);
       report.failure = std::move(v);
@@ -270,7 +420,6 @@ TemporalValidationReport Validator::run() {
 }  // namespace
 
 const char* to_string(TemporalViolation::Kind kind) {
-  using Kind = TemporalViolation::Kind;
   switch (kind) {
     case Kind::kUnknownAction:
       return "unknown or inapplicable action";
@@ -309,7 +458,7 @@ std::string TemporalValidationReport::format() const {
   return out;
 }
 
-TemporalValidationReport validate_temporal_plan(const GroundTemporalTask& task,
+TemporalValidationReport validate_temporal_plan(const LiftedTemporalTask& task,
                                                 const TemporalPlan& plan,
                                                 const TemporalValidateOptions& options) {
   return Validator(task, plan, options).run();

@@ -4,15 +4,19 @@
 // instantaneous step one, each timed initial literal one at its time. Happenings closer than
 // `tolerance` are simultaneous. In time order, at each happening: every event's condition
 // (at-start, at-end, instantaneous precondition) must hold in the state before it; no two
-// simultaneous events may interfere (one changing a fact the other needs or changes: the epsilon
-// separation of mutex happenings); then all effects apply (deletes, then adds). After each
-// happening the over-all invariant of every action open across the next interval must hold.
-// Finally the goal. The first failure is the report, a typed record as in the classical
-// validator.
+// simultaneous events may interfere (one changing a fact the other reads or changes - an
+// over-all condition counts as read at both of its action's ends, as POPF orders threats: the
+// epsilon separation of mutex happenings); then all effects apply (deletes, then adds). After
+// each happening the over-all invariant of every action open across the next interval must
+// hold (over all covers the open interval, not the end point). Durations are evaluated from the
+// static functions of :init. Finally the goal. The first failure is the report, a typed record
+// as in the classical validator.
 //
-// It runs on the ground temporal task (ground with remove_irrelevant off, see
-// TemporalGroundOptions), so a step that names no reachable ground action is reported as not
-// applicable.
+// It runs on the lifted task, as planner/validate/validator.h does: step names and objects are
+// resolved by name, formulas are evaluated as written (quantifiers, disjunctions, derived
+// predicates) by the classical validator's FormulaEvaluator, effects instantiated by hand. It
+// shares nothing with the grounder or the search it checks; only the front end's parse, and the
+// split of each durative action into its at-start / over-all / at-end parts (build_temporal.cc).
 #pragma once
 
 #include <optional>
@@ -26,7 +30,7 @@ namespace fleetplan::planner::temporal {
 
 struct TemporalViolation {
   enum class Kind {
-    kUnknownAction,     // no reachable ground action of that name and arguments
+    kUnknownAction,     // no action of that name, or wrong arguments (count, object, type)
     kMissingDuration,   // a durative action written without [duration]
     kBadDuration,       // outside the duration constraint
     kStartCondition,    // at-start condition false at the start
@@ -64,7 +68,7 @@ struct TemporalValidateOptions {
   bool check_goal = true;
 };
 
-TemporalValidationReport validate_temporal_plan(const GroundTemporalTask& task,
+TemporalValidationReport validate_temporal_plan(const LiftedTemporalTask& task,
                                                 const TemporalPlan& plan,
                                                 const TemporalValidateOptions& options = {});
 

@@ -48,10 +48,9 @@ TEST_P(RosplanGolden, SolvesAndValidates) {
   const Golden g = GetParam();
   const LiftedTemporalTask lifted = load_temporal_task(dir + g.domain, dir + g.problem);
   const TemporalPlan plan = solve_temporal(ground_temporal(lifted));
-  // Validate on an independent grounding without relevance pruning.
-  const GroundTemporalTask full = ground_temporal(lifted, {.remove_irrelevant = false});
+  // Validate on the lifted task, independently of the grounder, from the printed plan.
   const TemporalValidationReport report =
-      validate_temporal_plan(full, read_temporal_plan(format_temporal_plan(plan), "plan"));
+      validate_temporal_plan(lifted, read_temporal_plan(format_temporal_plan(plan), "plan"));
   EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
   EXPECT_LE(plan.makespan(), g.max_makespan + 1e-6) << format_temporal_plan(plan);
   EXPECT_FALSE(plan.steps.empty());
@@ -71,6 +70,41 @@ INSTANTIATE_TEST_SUITE_P(
         Golden{"amazon", "amazon/domain.pddl", "amazon/problem.pddl", 0.006}),
     [](const ::testing::TestParamInfo<Golden>& param) { return std::string(param.param.label); });
 
+// IPC 2011 temporal satisficing, the fast ones: the plan validates on the lifted task and its
+// makespan is within the stated bound: OPTIC's (optic.tsv) where we match it, else OPTIC's times
+// the factor in the label's comment.
+class IpcGolden : public ::testing::TestWithParam<Golden> {};
+
+TEST_P(IpcGolden, SolvesAndValidates) {
+  const std::string dir = std::string(FLEETPLAN_SHARED_DIR) + "/benchmarks-temporal/ipc2011/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared benchmarks at " << dir;
+  const Golden g = GetParam();
+  const LiftedTemporalTask lifted = load_temporal_task(dir + g.domain, dir + g.problem);
+  const TemporalPlan plan = solve_temporal(ground_temporal(lifted));
+  const TemporalValidationReport report =
+      validate_temporal_plan(lifted, read_temporal_plan(format_temporal_plan(plan), "plan"));
+  EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
+  EXPECT_LE(plan.makespan(), g.max_makespan + 1e-6) << format_temporal_plan(plan);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, IpcGolden,
+    ::testing::Values(
+        Golden{"crew_planning_1", "crew-planning-temporal-satisficing/domain.pddl",
+               "crew-planning-temporal-satisficing/instances/instance-1.pddl", 2880.001},
+        // Required concurrency: mending only while a match burns. OPTIC x 1.1.
+        Golden{"match_cellar_1", "match-cellar-temporal-satisficing/domain.pddl",
+               "match-cellar-temporal-satisficing/instances/instance-1.pddl", 12.006 * 1.1},
+        Golden{"peg_solitaire_3", "peg-solitaire-temporal-satisficing/domain.pddl",
+               "peg-solitaire-temporal-satisficing/instances/instance-3.pddl", 6.005},
+        // OPTIC x 1.4 (we find 30.013).
+        Golden{"floor_tile_1", "floor-tile-temporal-satisficing/domain.pddl",
+               "floor-tile-temporal-satisficing/instances/instance-1.pddl", 23.008 * 1.4},
+        // One domain file per instance. OPTIC x 1.25 (we find 178.039).
+        Golden{"openstacks_1", "openstacks-temporal-satisficing/domains/domain-1.pddl",
+               "openstacks-temporal-satisficing/instances/instance-1.pddl", 150.041 * 1.25}),
+    [](const ::testing::TestParamInfo<Golden>& param) { return std::string(param.param.label); });
+
 TEST(TemporalSearch, UnsolvableAndSyntaxError) {
   const std::string dir = std::string(FLEETPLAN_SHARED_DIR) + "/benchmarks-temporal/rosplan/";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared benchmarks at " << dir;
@@ -84,10 +118,10 @@ TEST(TemporalSearch, UnsolvableAndSyntaxError) {
 }
 
 TEST(TemporalSearch, TimedWindowAndDurationInequality) {
-  const GroundTemporalTask task =
-      ground_temporal(testing::lifted_from_text(testing::kTinyDomain, testing::kTinyProblem));
-  const TemporalPlan plan = solve_temporal(task);
-  const auto report = validate_temporal_plan(task, plan);
+  const LiftedTemporalTask lifted =
+      testing::lifted_from_text(testing::kTinyDomain, testing::kTinyProblem);
+  const TemporalPlan plan = solve_temporal(ground_temporal(lifted));
+  const auto report = validate_temporal_plan(lifted, plan);
   EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
   // (work) must end inside the window (10, 20) where (open) holds.
   EXPECT_GE(plan.makespan(), 10);
@@ -116,18 +150,19 @@ TEST(TemporalSearch, RequiredConcurrency) {
   (:init (handfree) (unused m1))
   (:goal (and (mended f1) (mended f2))))
 )";
-  const GroundTemporalTask task = ground_temporal(testing::lifted_from_text(domain, problem));
-  const TemporalPlan plan = solve_temporal(task);
-  const auto report = validate_temporal_plan(task, plan);
+  const LiftedTemporalTask lifted = testing::lifted_from_text(domain, problem);
+  const TemporalPlan plan = solve_temporal(ground_temporal(lifted));
+  const auto report = validate_temporal_plan(lifted, plan);
   EXPECT_TRUE(report.valid) << report.format() << "\n" << format_temporal_plan(plan);
   ASSERT_EQ(plan.steps.size(), 3u) << format_temporal_plan(plan);
   EXPECT_NEAR(plan.makespan(), 5.0, 1e-6);
 }
 
 TEST(TemporalSearch, ExpansionLimit) {
-  const GroundTemporalTask task = ground_temporal(load_temporal_task(
+  const LiftedTemporalTask lifted = load_temporal_task(
       testing::repo_file("domains/rosplan-turtlebot/domain.pddl"),
-      testing::repo_file("problems/rosplan-turtlebot/initial_state_problem.pddl")));
+      testing::repo_file("problems/rosplan-turtlebot/initial_state_problem.pddl"));
+  const GroundTemporalTask task = ground_temporal(lifted);
   TemporalSearchOptions options;
   options.max_expansions = 3;
   EXPECT_THROW(solve_temporal(task, options), LimitReached);
@@ -137,7 +172,7 @@ TEST(TemporalSearch, ExpansionLimit) {
   TemporalSearchStatistics stats;
   const TemporalPlan plan = solve_temporal(task, options, &stats);
   EXPECT_EQ(stats.improvements, 0);
-  EXPECT_TRUE(validate_temporal_plan(task, plan).valid);
+  EXPECT_TRUE(validate_temporal_plan(lifted, plan).valid);
 }
 
 }  // namespace

@@ -12,11 +12,9 @@ using Kind = TemporalViolation::Kind;
 class TurtlebotPlans : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    task_ = new GroundTemporalTask(ground_temporal(
-        load_temporal_task(
-            testing::repo_file("domains/rosplan-turtlebot/domain.pddl"),
-            testing::repo_file("problems/rosplan-turtlebot/initial_state_problem.pddl")),
-        {.remove_irrelevant = false}));
+    task_ = new LiftedTemporalTask(load_temporal_task(
+        testing::repo_file("domains/rosplan-turtlebot/domain.pddl"),
+        testing::repo_file("problems/rosplan-turtlebot/initial_state_problem.pddl")));
   }
   static void TearDownTestSuite() { delete task_; }
 
@@ -35,9 +33,9 @@ class TurtlebotPlans : public ::testing::Test {
       "7.006: (goto_waypoint kenny wp4 wp0)  [1.000]\n"
       "8.007: (dock kenny wp0)  [3.000]\n";
 
-  static GroundTemporalTask* task_;
+  static LiftedTemporalTask* task_;
 };
-GroundTemporalTask* TurtlebotPlans::task_ = nullptr;
+LiftedTemporalTask* TurtlebotPlans::task_ = nullptr;
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -116,9 +114,8 @@ TEST_F(TurtlebotPlans, UnknownActionAndUnmetGoal) {
 }
 
 TEST(TemporalValidator, TimedLiteralsAndAtEndConditions) {
-  const GroundTemporalTask task =
-      ground_temporal(testing::lifted_from_text(testing::kTinyDomain, testing::kTinyProblem),
-                      {.remove_irrelevant = false});
+  const LiftedTemporalTask task =
+      testing::lifted_from_text(testing::kTinyDomain, testing::kTinyProblem);
   auto check = [&](const std::string& text) {
     return validate_temporal_plan(task, read_temporal_plan(text, "plan"));
   };
@@ -133,6 +130,103 @@ TEST(TemporalValidator, TimedLiteralsAndAtEndConditions) {
   const auto longer = check("6.000: (work) [5.000]\n0.000: (rest) [4.000]\n");
   ASSERT_TRUE(longer.failure);
   EXPECT_EQ(longer.failure->kind, Kind::kBadDuration);
+}
+
+// Mutations of a valid plan that the validator must reject, on a domain whose durations come
+// from a static function and where one action must run inside another (look while the lamp is
+// lit).
+class LabPlans : public ::testing::Test {
+ protected:
+  static constexpr const char* kDomain = R"(
+(define (domain lab) (:requirements :typing :durative-actions)
+  (:types place)
+  (:functions (distance ?a ?b - place))
+  (:predicates (at ?p - place) (dark) (lit) (seen ?p - place))
+  (:durative-action go :parameters (?a ?b - place)
+    :duration (= ?duration (distance ?a ?b))
+    :condition (at start (at ?a))
+    :effect (and (at start (not (at ?a))) (at end (at ?b))))
+  (:durative-action lamp :parameters ()
+    :duration (= ?duration 4)
+    :condition (at start (dark))
+    :effect (and (at start (not (dark))) (at start (lit)) (at end (not (lit))) (at end (dark))))
+  (:durative-action look :parameters (?p - place)
+    :duration (= ?duration 1)
+    :condition (and (at start (lit)) (over all (at ?p)) (over all (lit)))
+    :effect (at end (seen ?p))))
+)";
+  static constexpr const char* kProblem = R"(
+(define (problem lab-1) (:domain lab)
+  (:objects p1 p2 p3 - place)
+  (:init (at p1) (dark) (= (distance p1 p2) 10) (= (distance p2 p1) 10))
+  (:goal (seen p2)))
+)";
+  static constexpr const char* kValid =
+      "0.000: (go p1 p2)  [10.000]\n10.001: (lamp)  [4.000]\n10.002: (look p2)  [1.000]\n";
+
+  LabPlans() : task_(testing::lifted_from_text(kDomain, kProblem)) {}
+  TemporalValidationReport check(const std::string& text) const {
+    return validate_temporal_plan(task_, read_temporal_plan(text, "plan"));
+  }
+  LiftedTemporalTask task_;
+};
+
+TEST_F(LabPlans, ValidPlanAndItsLatestVariant) {
+  EXPECT_TRUE(check(kValid).valid) << check(kValid).format();
+  // look may end as late as one epsilon before the lamp goes out.
+  EXPECT_TRUE(check(replace(kValid, "10.002: (look p2)", "13.000: (look p2)")).valid);
+}
+
+TEST_F(LabPlans, ShortenedDistanceDurationIsRejected) {
+  const auto r = check(replace(kValid, "(go p1 p2)  [10.000]", "(go p1 p2)  [9.000]"));
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kBadDuration);
+  EXPECT_EQ(r.failure->step, 0);
+  EXPECT_EQ(r.failure->details.at(1), "required in [10.000, 10.000]");
+}
+
+TEST_F(LabPlans, DurationOfAnUndefinedDistanceIsRejected) {
+  const auto r = check(std::string(kValid) + "20.000: (go p2 p3)  [1.000]\n");
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kBadDuration);
+  EXPECT_EQ(r.failure->step, 3);
+  EXPECT_NE(r.failure->details.at(1).find("(distance p2 p3)"), std::string::npos);
+}
+
+TEST_F(LabPlans, MutexPairWithoutEpsilonIsRejected) {
+  // look ends at 14.001, when the lamp's end deletes (lit), which look needs over all.
+  const auto r = check(replace(kValid, "10.002: (look p2)", "13.001: (look p2)"));
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kMutexHappening) << r.format();
+  EXPECT_EQ(r.failure->details.back(), "on (lit)");
+}
+
+TEST_F(LabPlans, BrokenOverAllIsRejected) {
+  // Leaving p2 while looking at it.
+  auto r = check(std::string(kValid) + "10.500: (go p2 p1)  [10.000]\n");
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kInvariant) << r.format();
+  EXPECT_EQ(r.failure->step, 2);
+  EXPECT_EQ(r.failure->details, std::vector<std::string>{"(at p2)"});
+  // The lamp goes out while looking.
+  r = check(replace(kValid, "10.002: (look p2)", "13.500: (look p2)"));
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kInvariant) << r.format();
+  EXPECT_NEAR(r.failure->time, 14.001, 1e-9);
+}
+
+TEST_F(LabPlans, WrongArgumentsAreReported) {
+  auto r = check(std::string(kValid) + "20.000: (go p2)  [1.000]\n");
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kUnknownAction);
+  r = check(std::string(kValid) + "20.000: (go p2 nowhere)  [1.000]\n");
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kUnknownAction);
+  EXPECT_EQ(r.failure->details, std::vector<std::string>{"unknown object nowhere"});
+  // A snap action of the compilation is not an action of the domain.
+  r = check(std::string(kValid) + "20.000: (go-start p2 p1)\n");
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->kind, Kind::kUnknownAction);
 }
 
 TEST(TemporalPlanReader, ReadsAndFormats) {
