@@ -1,16 +1,22 @@
-// fleetplan run SCENARIO: plan every task given as PDDL in its own plan instance (on a thread
-// pool), turn each plan into the task's action graph, then dispatch - under one policy, or all
-// of them side by side as `compare` does. Prints the planning time per task before the metrics.
+// fleetplan run SCENARIO: plan each task given as PDDL in its own plan instance when the
+// simulation releases it (decompose/release_planner.h: every task is submitted to a thread pool
+// ahead, in release order, and the simulation waits at a release for that task's plan only),
+// turn each plan into the task's action graph, and dispatch - under one policy, or all of them
+// side by side as `compare` does, every policy reusing the same plans. Prints the planning time
+// per task before the metrics.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
 
+#include <chrono>
 #include "dispatcher/app/command.h"
-#include "dispatcher/decompose/plan_scenario.h"
+
+#include "dispatcher/decompose/release_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/report/comparison.h"
@@ -26,8 +32,20 @@ namespace fleetplan::app {
 
 namespace {
 
-using dispatcher::PlannedScenario;
 using dispatcher::PlannedTask;
+
+// The plans of a run, once every simulation is done.
+struct Planning {
+  std::vector<PlannedTask> tasks;  // in release order
+  int threads = 1;
+  double wall_seconds = 0;    // from the first submission to the last plan
+  double waited_seconds = 0;  // the simulations blocked on plans, in total
+  dispatcher::PlanningLatency latency;
+  int failed() const {
+    return static_cast<int>(
+        std::count_if(tasks.begin(), tasks.end(), [](const PlannedTask& t) { return !t.ok; }));
+  }
+};
 
 // "pick carry", then each binding group with its size: "drive load deliver [mobile_1: 2]".
 std::string step_summary(const PlannedTask& task) {
@@ -41,7 +59,7 @@ std::string step_summary(const PlannedTask& task) {
   return text;
 }
 
-std::string format_planning_table(const PlannedScenario& planned,
+std::string format_planning_table(const Planning& planned,
                                   const dispatcher::PlanningScenario& input) {
   dispatcher::TextTable table(
       {"task", "actions [binding group: steps]", "release", "steps", "edges", "plan s", "search s"},
@@ -63,9 +81,10 @@ std::string format_planning_table(const PlannedScenario& planned,
     }
   }
   std::string text = fmt::format(
-      "planning: {} task(s) from PDDL ({}), {} thread(s), {:.3f} s wall, {} not planned\n",
+      "planning: {} task(s) from PDDL ({}), {} thread(s), {:.3f} s wall, {} not planned; planned "
+      "at release (simulation waited {:.3f} s), planning latency {}\n",
       planned.tasks.size(), input.planner.config, planned.threads, planned.wall_seconds,
-      planned.failed());
+      planned.failed(), planned.waited_seconds, planned.latency.describe());
   text += table.format();
   for (const PlannedTask& t : planned.tasks) {
     if (!t.ok)
@@ -75,7 +94,7 @@ std::string format_planning_table(const PlannedScenario& planned,
   return text;
 }
 
-nlohmann::ordered_json planning_json(const PlannedScenario& planned) {
+nlohmann::ordered_json planning_json(const Planning& planned) {
   nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
   for (const PlannedTask& t : planned.tasks) {
     nlohmann::ordered_json actions = nlohmann::ordered_json::array();
@@ -95,6 +114,7 @@ nlohmann::ordered_json planning_json(const PlannedScenario& planned) {
                                    {"ok", t.ok},
                                    {"planning_seconds", t.planning_seconds},
                                    {"search_seconds", t.search_seconds},
+                                   {"offer_delay", t.ok ? planned.latency.delay(t) : 0.0},
                                    {"plan", t.plan},
                                    {"actions", std::move(actions)},
                                    {"edges", std::move(edges)}};
@@ -106,12 +126,14 @@ nlohmann::ordered_json planning_json(const PlannedScenario& planned) {
   }
   return {{"threads", planned.threads},
           {"wall_seconds", planned.wall_seconds},
+          {"waited_seconds", planned.waited_seconds},
+          {"latency", planned.latency.describe()},
           {"failed", planned.failed()},
           {"tasks", std::move(tasks)}};
 }
 
 // The exit code when nothing is left to dispatch: that of the first task's failure.
-int failure_code(const PlannedScenario& planned) {
+int failure_code(const Planning& planned) {
   using planner::ExitCode;
   for (const PlannedTask& t : planned.tasks) {
     switch (t.failure) {
@@ -130,25 +152,59 @@ int failure_code(const PlannedScenario& planned) {
   return static_cast<int>(ExitCode::kInternalError);
 }
 
+// --planning-latency: none, measured (with the scenario's scale) or minutes.
+dispatcher::PlanningLatency parse_latency(const std::string& text,
+                                          dispatcher::PlanningLatency scenario) {
+  using Kind = dispatcher::PlanningLatency::Kind;
+  if (text == "none") {
+    scenario.kind = Kind::kNone;
+    return scenario;
+  }
+  if (text == "measured") {
+    scenario.kind = Kind::kMeasured;
+    return scenario;
+  }
+  std::size_t used = 0;
+  double minutes = -1;
+  try {
+    minutes = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(minutes >= 0) || !std::isfinite(minutes)) {
+    throw planner::InputError(
+        {}, "fleetplan run: --planning-latency must be none, measured or minutes >= 0, got '" +
+                text + "'");
+  }
+  scenario.kind = Kind::kFixed;
+  scenario.minutes = minutes;
+  return scenario;
+}
+
 }  // namespace
 
 int run_run(const CommandArgs& cmd) {
   po::options_description options("options");
   add_common_options(options);
-  std::string scenario_file, gantt_file, policy;
+  std::string scenario_file, gantt_file, policy, latency;
   int threads = -1;
   options.add_options()("scenario", po::value(&scenario_file)->required(), "scenario file (YAML)")(
       "policy", po::value(&policy),
       "one allocation policy (auction, greedy, optimal-round); default: all, side by side")(
       "gantt", po::value(&gantt_file), "write the Gantt chart(s) to this SVG file")(
       "json", "print one JSON object (the report plus `planning`) instead of the tables")(
+      "planning-latency", po::value(&latency),
+      "when planned actions are offered: none, measured or minutes after the release (default: "
+      "the scenario's pddl.planning_latency, else none)")(
       "threads", po::value(&threads),
       "plan this many tasks at once (default: the scenario's pddl.planner.threads, else one "
       "per core)");
   po::positional_options_description positional;
   positional.add("scenario", 1);
   po::variables_map vm;
-  if (parse_command_line(cmd, "SCENARIO [--policy P] [--gantt F.svg] [--json] [--threads N]",
+  if (parse_command_line(cmd,
+                         "SCENARIO [--policy P] [--gantt F.svg] [--json] [--threads N] "
+                         "[--planning-latency none|measured|MIN]",
                          options, positional, vm)) {
     return 0;
   }
@@ -161,45 +217,67 @@ int run_run(const CommandArgs& cmd) {
     policies = {policy};
   }
 
-  const dispatcher::PlanningScenario input = dispatcher::read_planning_scenario_file(scenario_file);
+  dispatcher::PlanningScenario input = dispatcher::read_planning_scenario_file(scenario_file);
+  if (!latency.empty()) input.latency = parse_latency(latency, input.latency);
   // The search's progress lines are noise beside ten small tasks: shown with --verbose only.
   const auto level = spdlog::get_level();
   if (!vm.count("verbose")) spdlog::set_level(std::max(level, spdlog::level::warn));
-  const PlannedScenario planned =
-      dispatcher::plan_scenario(input.scenario, input.requests, input.mapping,
-                                threads >= 0 ? threads : input.planner_threads);
-  spdlog::set_level(level);
-  const bool json = vm.count("json") > 0;
-  if (!json && !planned.tasks.empty()) std::cout << format_planning_table(planned, input) << "\n";
-  if (planned.scenario.tasks.empty()) {
-    spdlog::error("no task could be planned: nothing to dispatch");
-    return failure_code(planned);
-  }
-
+  const auto t0 = std::chrono::steady_clock::now();
+  dispatcher::ReleasePlanner planner(
+      input.scenario, input.requests, input.mapping,
+      {threads >= 0 ? threads : input.planner_threads, input.latency});
+  // Every policy runs on the same plans: each task is planned once, when first released.
   std::vector<dispatcher::SimulationResult> runs;
-  bool violated = false;
   for (const std::string& p : policies) {
     dispatcher::SimulationOptions sim_options;
     sim_options.policy = p;
     sim_options.log_rounds = vm.count("verbose") > 0;
-    runs.push_back(dispatcher::simulate(planned.scenario, sim_options));
-    for (const auto& v : dispatcher::check_invariants(planned.scenario, runs.back())) {
-      spdlog::error("invariant violated ({}): {}", p, v);
+    sim_options.task_source = planner.source();
+    runs.push_back(dispatcher::simulate(input.scenario, sim_options));
+  }
+  Planning planned;
+  planned.tasks = planner.results();
+  planned.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  planned.threads = planner.threads();
+  planned.waited_seconds = planner.waited_seconds();
+  planned.latency = planner.latency();
+  spdlog::set_level(level);
+  // The scenario as dispatched, with the planned graphs: for the invariants and the reports.
+  const dispatcher::Scenario scenario = planner.planned_scenario(input.scenario);
+
+  const bool json = vm.count("json") > 0;
+  if (!json && !planned.tasks.empty()) std::cout << format_planning_table(planned, input) << "\n";
+  if (planned.failed() > 0 && planned.failed() == static_cast<int>(scenario.tasks.size())) {
+    spdlog::error("no task could be planned: nothing to dispatch");
+    return failure_code(planned);
+  }
+  bool violated = false;
+  for (const auto& run : runs) {
+    for (const auto& v : dispatcher::check_invariants(scenario, run)) {
+      spdlog::error("invariant violated ({}): {}", run.policy, v);
       violated = true;
     }
   }
   if (json) {
-    auto report = dispatcher::report_json(planned.scenario, runs);
+    auto report = dispatcher::report_json(scenario, runs);
+    // A task not planned is in every run's outcomes, with its reason.
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      for (std::size_t t = 0; t < runs[r].tasks.size(); ++t) {
+        if (!runs[r].tasks[t].reason.empty())
+          report["policies"][r]["tasks"][t]["reason"] = runs[r].tasks[t].reason;
+      }
+    }
     report["planning"] = planning_json(planned);
     std::cout << report.dump(2) << "\n";
   } else {
-    std::cout << dispatcher::format_metrics_table(planned.scenario, runs);
+    std::cout << dispatcher::format_metrics_table(scenario, runs);
     if (const auto change = dispatcher::wait_change_auction_vs_greedy(runs)) {
       std::cout << fmt::format("\ntotal waiting time, auction against greedy: {:+.1f}%\n", *change);
     }
   }
   if (!gantt_file.empty()) {
-    dispatcher::write_gantt_svg(gantt_file, planned.scenario, runs);
+    dispatcher::write_gantt_svg(gantt_file, scenario, runs);
     spdlog::info("Gantt chart written to {}", std::filesystem::absolute(gantt_file).string());
   }
   return violated ? static_cast<int>(planner::ExitCode::kInternalError) : 0;

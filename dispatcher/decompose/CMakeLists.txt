@@ -2,18 +2,24 @@
 add_library(fleetplan_decompose
   action_graph_builder.cc
   deorder.cc
+  placeholders.cc
   plan_scenario.cc
+  release_planner.cc
   task_plan_pool.cc
   task_planner.cc
+  temporal_graph_builder.cc
+  temporal_task_planner.cc
 )
 target_link_libraries(fleetplan_decompose
   PUBLIC fleetplan_planner_core Boost::headers Threads::Threads
   PRIVATE fleetplan_warnings fmt::fmt spdlog::spdlog)
 # The plan instances need the whole planner; the model gives ActionGraph::validate.
 foreach(lib IN ITEMS fleetplan_pddl fleetplan_ground fleetplan_search fleetplan_validate
-                     fleetplan_model)
+                     fleetplan_temporal fleetplan_model)
   if(TARGET ${lib})
     target_link_libraries(fleetplan_decompose PUBLIC ${lib})
   endif()
 endforeach()
+# release_planner.h gives the simulator's task source (plan at release).
+target_link_libraries(fleetplan_decompose PUBLIC fleetplan_sim)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_decompose)

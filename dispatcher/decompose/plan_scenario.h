@@ -3,9 +3,9 @@
 // the tasks that could not be planned (each reported in `tasks` with its reason).
 //
 // Tasks are submitted in release order, so that with fewer threads than tasks the earliest
-// tasks are planned first, and collected in that order. Planning takes wall time, not simulated
-// time: a task is dispatched at its release time as if planned instantly, and its planning time
-// is reported beside the run (docs/end-to-end.md).
+// tasks are planned first, and collected in that order - all before the caller goes on (live
+// mode's fleet files use it). `fleetplan run` plans each task at its release instead
+// (release_planner.h, docs/end-to-end.md "Time").
 #pragma once
 
 #include <vector>

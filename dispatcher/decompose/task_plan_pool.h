@@ -1,8 +1,9 @@
 // Plans tasks concurrently: each submitted request is one isolated plan instance
 // (task_planner.h) run on a small thread pool (boost::asio::thread_pool). The caller gets a
 // future per task and waits only for the tasks it needs now - `fleetplan run` submits every task
-// in release order and collects them in that order; a live dispatcher submits a task when it is
-// released and collects it when it is planned.
+// in release order and the simulation waits, at each release, for that task's future only
+// (release_planner.h); a live dispatcher submits a task when it is released and collects it
+// when it is planned.
 //
 // The mapping is shared read-only by every instance; nothing else is shared. Memory limits are
 // process-wide (resident set size), so with several threads a limit counts every instance.

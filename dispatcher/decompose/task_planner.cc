@@ -8,6 +8,7 @@
 #include <new>
 
 #include "dispatcher/decompose/action_graph_builder.h"
+#include "dispatcher/decompose/temporal_task_planner.h"
 #include "planner/ground/grounder.h"
 #include "planner/pddl/front_end.h"
 #include "planner/validate/validator.h"
@@ -49,6 +50,10 @@ void solve(const TaskPlanRequest& request, const DecomposeMapping& mapping, Plan
   const std::string problem_name = request.problem_file.empty()
                                        ? "task " + request.task_id + " (problem)"
                                        : request.problem_file;
+  if (is_temporal_domain_text(domain_text, request.domain_file)) {
+    plan_temporal_task(request, mapping, domain_text, problem_text, problem_name, out);
+    return;
+  }
   const planner::LiftedTask lifted = planner::pddl::build_task(
       domain_text, request.domain_file, problem_text, problem_name, fe_options, &warnings);
   for (const auto& w : warnings) spdlog::warn("task {}: {}", request.task_id, w.format());

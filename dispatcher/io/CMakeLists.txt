@@ -1,6 +1,7 @@
 # dispatcher/io: the scenario reader (YAML, positioned errors), including scenarios whose tasks
 # are given as PDDL (pddl_reader.cc).
 add_library(fleetplan_io
+  event_reader.cc
   pddl_reader.cc
   scenario_reader.cc
   scenario_time.cc

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <ranges>
+#include <set>
 
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/reader_parts.h"
@@ -82,6 +84,35 @@ void read_planner(const YamlField& field, PlanningScenario& out) {
   }
 }
 
+// none | measured | <minutes>; with measured, `scale` simulated seconds per wall second.
+void read_latency(const YamlField& field, const std::optional<YamlField>& scale,
+                  PlanningLatency& out) {
+  const std::string text = lower(field.text());
+  if (text == "none") {
+    out.kind = PlanningLatency::Kind::kNone;
+  } else if (text == "measured") {
+    out.kind = PlanningLatency::Kind::kMeasured;
+  } else if (field.is_number()) {
+    out.kind = PlanningLatency::Kind::kFixed;
+    out.minutes = read_minutes(field);
+  } else {
+    field.fail("planning_latency must be none, measured or a number of minutes, got '" +
+               field.text() + "'");
+  }
+  if (scale) {
+    if (out.kind != PlanningLatency::Kind::kMeasured) {
+      scale->fail("planning_latency_scale applies to planning_latency: measured only");
+    }
+    out.scale = scale->number();
+    if (out.scale <= 0) {
+      scale->fail(
+          fmt::format("planning_latency_scale must be > 0 (simulated seconds per wall "
+                      "second), got {}",
+                      out.scale));
+    }
+  }
+}
+
 SchemaMapping read_schema(const YamlField& field, const std::vector<std::string>& parameters) {
   field.expect_keys({"capability", "location", "duration"});
   SchemaMapping schema;
@@ -101,6 +132,121 @@ SchemaMapping read_schema(const YamlField& field, const std::vector<std::string>
   return schema;
 }
 
+bool read_bool(const YamlField& field) {
+  const std::string text = lower(field.text());
+  if (text == "true") return true;
+  if (text == "false") return false;
+  field.fail("expected true or false, got '" + field.text() + "'");
+}
+
+// Placeholder robots (docs/end-to-end.md, "Placeholder robots"): one per domain robot type the
+// fleet has, in fleet order, unless pddl.placeholders gives counts; the fleet's types must be
+// domain robot types (or be mapped to one by pddl.fleet_types).
+void read_placeholders(const YamlField& field, const YamlField& root,
+                       const std::vector<Robot>& robots, PlanningScenario& out) {
+  const TypeTree& types = out.domain_types;
+  const std::vector<std::string> robot_types = types.subtypes_of(out.mapping.robot_types);
+  const std::string known = robot_types.empty() ? std::string("none: see pddl.robot_types")
+                                                : fmt::format("{}", fmt::join(robot_types, ", "));
+  const auto robot_type = [&](const YamlField& at, const std::string& name, const std::string& what,
+                              const std::string& hint = "") {
+    const std::string type = lower(name);
+    if (std::find(robot_types.begin(), robot_types.end(), type) == robot_types.end()) {
+      at.fail(fmt::format("{} '{}' is not a robot type of domain '{}' (robot types: {}){}", what,
+                          name, out.domain_name, known, hint));
+    }
+    return type;
+  };
+  std::map<std::string, std::string> fleet_types;
+  if (auto map = field.find("fleet_types")) {
+    for (const auto& [key, value] : map->entries()) {
+      // (a copy: clang 14 cannot capture a structured binding - the fuzz build)
+      const std::string wanted = lower(key);
+      const bool used = std::any_of(robots.begin(), robots.end(),
+                                    [&](const Robot& r) { return lower(r.type) == wanted; });
+      if (!used) value.fail(fmt::format("no robot of the fleet has type '{}'", key));
+      fleet_types[lower(key)] = robot_type(value, value.text(), "type");
+    }
+  }
+  // Which tasks get placeholders: goals always, problem files with placeholder_problems.
+  if (auto problems = field.find("placeholder_problems")) {
+    out.placeholders.problems = read_bool(*problems);
+  }
+  bool generate = out.placeholders.problems;
+  if (auto tasks = root.find("tasks"); tasks && tasks->is_sequence()) {
+    for (const YamlField& task : tasks->items())
+      generate = generate || (task.is_map() && task.find("goal"));
+  }
+
+  std::vector<std::pair<std::string, int>> counts;  // domain type -> how many, fleet order
+  const std::vector<YamlField> robot_fields = root.require("robots").items();
+  for (std::size_t i = 0; i < robots.size() && i < robot_fields.size(); ++i) {
+    if (robots[i].type.empty()) continue;  // an untyped robot makes no placeholder
+    const std::string scenario_type = lower(robots[i].type);
+    std::string type = scenario_type;
+    if (const auto it = fleet_types.find(scenario_type); it != fleet_types.end()) {
+      type = it->second;
+    } else if (generate) {
+      robot_type(robot_fields[i].require("type"), robots[i].type,
+                 fmt::format("robot '{}': type", robots[i].name),
+                 "; placeholders are generated from the fleet's types: map it to one in "
+                 "pddl.fleet_types");
+    }
+    if (std::none_of(counts.begin(), counts.end(), [&](const auto& c) { return c.first == type; }))
+      counts.emplace_back(type, 1);
+  }
+  if (auto given = field.find("placeholders")) {
+    for (const auto& [key, value] : given->entries()) {
+      const std::string type = robot_type(value, key, "placeholder type");
+      const bool in_fleet = std::any_of(counts.begin(), counts.end(), [&](const auto& c) {
+        return types.is_subtype(c.first, type);
+      });
+      if (!in_fleet) {
+        // (no std::views::keys: clang 14 with libstdc++ 12 cannot compile it - the fuzz build)
+        std::string names;
+        for (const auto& c : counts) names += (names.empty() ? "" : ", ") + c.first;
+        value.fail(
+            fmt::format("no robot of the fleet is a '{}' (its domain types: {})", key, names));
+      }
+      const auto n = value.integer();
+      if (n < 0 || n > 100) value.fail(fmt::format("a count must be in 0..100, got {}", n));
+      auto it = std::find_if(counts.begin(), counts.end(),
+                             [&](const auto& c) { return c.first == type; });
+      if (it == counts.end()) {
+        counts.emplace_back(type, static_cast<int>(n));
+      } else {
+        it->second = static_cast<int>(n);
+      }
+    }
+  }
+  if (auto init = field.find("placeholder_init")) {
+    for (const auto& [key, value] : init->entries()) {
+      const std::string type = robot_type(value, key, "placeholder type");
+      const std::string text = value.text();
+      if (text.find("{name}") == std::string::npos) {
+        value.fail(
+            "an init template names its placeholder as {name}, e.g. \"(robot_at {name} wp0)\"");
+      }
+      try {
+        planner::pddl::parse_problem(make_problem_text(out.domain_name, "template", "x - " + type,
+                                                       expand_template(text, "x"), "(and)"),
+                                     "template");
+      } catch (const planner::SyntaxError& e) {
+        value.fail("not PDDL init facts: " + e.message());
+      }
+      out.placeholders.init[type] = text;
+    }
+  }
+  if (!generate) return;
+  out.placeholders.robots = make_placeholders(counts);
+  // The world of the goals: the objects it declares itself win.
+  const std::set<std::string> declared = declared_objects(
+      make_problem_text(out.domain_name, "world", out.world_objects, out.world_init, "(and)"));
+  const PlaceholderText text = placeholder_text(out.placeholders, types, declared);
+  out.world_objects += (out.world_objects.empty() ? "" : " ") + text.objects;
+  out.world_init += (out.world_init.empty() ? "" : " ") + text.init;
+}
+
 std::string problem_name(const std::string& task_id) {
   std::string name = "task-";
   for (unsigned char c : task_id) name += std::isalnum(c) ? static_cast<char>(c) : '-';
@@ -110,9 +256,12 @@ std::string problem_name(const std::string& task_id) {
 }  // namespace
 
 void read_pddl_section(const YamlField& field, const std::string& scenario_file,
-                       const PlaceBook& places, PlanningScenario& out) {
+                       const PlaceBook& places, const YamlField& root,
+                       const std::vector<Robot>& robots, PlanningScenario& out) {
   field.expect_keys({"domain", "planner", "actions", "location_types", "robot_types",
-                     "default_duration", "objects", "init"});
+                     "default_duration", "objects", "init", "planning_latency",
+                     "planning_latency_scale", "placeholders", "placeholder_init",
+                     "placeholder_problems", "fleet_types"});
   out.scenario_file = scenario_file;
   const YamlField domain = field.require("domain");
   out.domain_file = resolve(scenario_file, domain.text());
@@ -125,6 +274,7 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
   // Syntax errors point into the domain file itself.
   const planner::pddl::ast::Domain ast = planner::pddl::parse_domain(text, out.domain_file);
   out.domain_name = lower(ast.name.text);
+  out.domain_types = TypeTree(ast);
   std::map<std::string, std::vector<std::string>> parameters;
   for (const auto& action : ast.actions) {
     const std::string name = lower(action.name.text);
@@ -133,10 +283,20 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
       for (const auto& variable : group.variables) parameters[name].push_back(lower(variable.text));
     }
   }
-  for (const auto& action : ast.durative_actions)
-    out.domain_actions.push_back(lower(action.name.text));
+  for (const auto& action : ast.durative_actions) {
+    const std::string name = lower(action.name.text);
+    out.domain_actions.push_back(name);
+    for (const auto& group : action.parameters) {
+      for (const auto& variable : group.variables) parameters[name].push_back(lower(variable.text));
+    }
+  }
 
   if (auto planner_field = field.find("planner")) read_planner(*planner_field, out);
+  if (auto latency = field.find("planning_latency")) {
+    read_latency(*latency, field.find("planning_latency_scale"), out.latency);
+  } else if (auto scale = field.find("planning_latency_scale")) {
+    scale->fail("planning_latency_scale needs planning_latency: measured");
+  }
   if (auto actions = field.find("actions")) {
     for (const auto& [key, value] : actions->entries()) {
       const std::string name = schema_name(value, key, out);
@@ -150,6 +310,7 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
   }
   if (auto objects = field.find("objects")) out.world_objects = objects->text();
   if (auto init = field.find("init")) out.world_init = init->text();
+  read_placeholders(field, root, robots, out);
 
   // PDDL objects name places by the scenario's locations and the road map's waypoints.
   for (const Waypoint& w : places.map->waypoints()) {
@@ -169,6 +330,13 @@ TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
     std::error_code error;
     if (!fs::is_regular_file(request.problem_file, error)) {
       fields.problem->fail("cannot read problem file '" + request.problem_file + "'");
+    }
+    if (planning.placeholders.problems) {
+      // The problem's own objects win; the planner reports a malformed problem at its position.
+      const std::string text = planner::pddl::read_file(request.problem_file);
+      request.problem_text = add_to_problem(
+          text,
+          placeholder_text(planning.placeholders, planning.domain_types, declared_objects(text)));
     }
   } else {
     request.problem_text =

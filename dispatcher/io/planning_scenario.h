@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "dispatcher/decompose/decompose_mapping.h"
+#include "dispatcher/decompose/placeholders.h"
+#include "dispatcher/decompose/release_planner.h"
 #include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/model/scenario.h"
 
@@ -27,8 +29,12 @@ struct PlanningScenario {
   std::vector<std::string> domain_actions;  // schema names, lower-case
   planner::PlannerOptions planner;          // every task's search configuration and limits
   int planner_threads = 0;                  // 0: one per core
-  // The world a task given as a goal is planned in (PDDL text of objects and init).
+  PlanningLatency latency;  // pddl.planning_latency (and _scale): when planned actions are offered
+  // The world a task given as a goal is planned in (PDDL text of objects and init), with the
+  // generated placeholder robots (docs/end-to-end.md, "Placeholder robots").
   std::string world_objects, world_init;
+  TypeTree domain_types;
+  PlaceholderSet placeholders;  // generated from the fleet's robot types and pddl.placeholders
   // One per PDDL task, in release order (the order of scenario.tasks).
   std::vector<TaskPlanRequest> requests;
 };

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/io/yaml_field.h"
@@ -40,6 +41,11 @@ struct PddlTaskFields {
 Task read_task(const YamlField& field, const PlaceBook& places, double start_clock,
                PddlTaskFields* pddl = nullptr);
 
+// event_reader.cc: the `events` section (robot faults, joins, leaves), checked against the
+// robots' names and replayed per robot; returned sorted by time (ties in file order).
+std::vector<FleetEvent> read_fleet_events(const YamlField& field, const std::vector<Robot>& robots,
+                                          double start_clock);
+
 struct PlanningScenario;
 
 // scenario_reader.cc: the reader both entry points share; `planning` is null for a plain
@@ -48,8 +54,10 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
                              PlanningScenario* planning);
 
 // pddl_reader.cc: the `pddl` section (domain, planner, mapping) ...
+// `root` and `robots` (read already) give the fleet's robot types for the placeholders.
 void read_pddl_section(const YamlField& field, const std::string& scenario_file,
-                       const PlaceBook& places, PlanningScenario& out);
+                       const PlaceBook& places, const YamlField& root,
+                       const std::vector<Robot>& robots, PlanningScenario& out);
 // ... and one PDDL task's request (after the pddl section).
 TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
                                const PlanningScenario& planning);

@@ -180,7 +180,7 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
   if (root.is_null())
     throw ScenarioError(root.source().locate(YAML::Mark()), "the scenario is empty");
   root.expect_keys({"name", "description", "seed", "start", "time_limit", "auction", "map",
-                    "locations", "robots", "tasks", "pddl"});
+                    "locations", "robots", "tasks", "pddl", "events"});
   const auto pddl_section = root.find("pddl");
   if (pddl_section && planning == nullptr) {
     pddl_section->fail(
@@ -236,8 +236,12 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
     scenario.robots.push_back(std::move(robot));
   }
   if (scenario.robots.empty()) robots.fail("a scenario needs at least one robot");
+  if (auto events = root.find("events")) {
+    scenario.events = read_fleet_events(*events, scenario.robots, start_clock);
+  }
 
-  if (pddl_section) read_pddl_section(*pddl_section, file_name, places, *planning);
+  if (pddl_section)
+    read_pddl_section(*pddl_section, file_name, places, root, scenario.robots, *planning);
 
   const YamlField tasks = root.require("tasks");
   std::set<std::string> task_ids;

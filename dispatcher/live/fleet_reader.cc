@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -97,6 +98,12 @@ Fleet read_fleet(std::string_view text, const std::string& file_name) {
 }
 
 Fleet read_fleet_file(const std::string& path) {
+  // An ifstream opens a directory on Linux and reads nothing: say what it is instead of "empty".
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw planner::FileError({path, 0, 0, ""},
+                             "cannot read fleet file '" + path + "': a directory");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw planner::FileError({path, 0, 0, ""},

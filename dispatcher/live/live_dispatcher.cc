@@ -151,7 +151,12 @@ void LiveDispatcher::failed(const std::string& robot, const std::string& reason,
 }
 
 void LiveDispatcher::position(const std::string& robot, const Point& point) {
-  engine_->report_position(robot_index(robot), point);
+  const int r = robot_index(robot);
+  try {
+    engine_->report_position(r, point);
+  } catch (const std::invalid_argument& e) {
+    throw LiveError("position", e.what());
+  }
 }
 
 std::vector<Command> LiveDispatcher::take_commands() {

@@ -16,6 +16,12 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// Replies echo input (a parse error quotes the bad bytes, names come from files): bytes that
+// are not UTF-8 become U+FFFD instead of making dump() throw and end the session.
+std::string dump_line(const Json& j) {
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 // A YamlField message reads "<path>: <what>"; a missing key is "<path>: missing field 'k'".
 // The protocol reports the path on its own, with the missing key appended.
 std::pair<std::string, std::string> split_field(const std::string& message) {
@@ -106,7 +112,7 @@ std::string LiveSession::error_reply(const std::string& field, const std::string
   if (column > 0) j["column"] = column;
   j["field"] = field;
   j["message"] = message;
-  return j.dump();
+  return dump_line(j);
 }
 
 std::vector<std::string> LiveSession::handle_line(std::string_view line) {
@@ -142,7 +148,7 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
     out.push_back(error_reply(field, text, e.where().column));
   }
   // Whatever the inputs so far made happen goes out, also after an error in a later field.
-  for (const Command& c : dispatcher_.take_commands()) out.push_back(command_json(c).dump());
+  for (const Command& c : dispatcher_.take_commands()) out.push_back(dump_line(command_json(c)));
   return out;
 }
 
@@ -236,7 +242,7 @@ std::string LiveSession::summary() {
   }
   j["robots"] = std::move(robots);
   ended_ = true;
-  return j.dump();
+  return dump_line(j);
 }
 
 }  // namespace fleetplan::dispatcher

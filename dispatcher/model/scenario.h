@@ -18,13 +18,27 @@ struct AuctionSettings {
   double epsilon = 0;
 };
 
+// A change in the fleet at a given minute (the scenario's `events` section, docs/scenarios.md):
+// a robot fails (out of service, its actions go back on offer), recovers (back in service where
+// it stopped), joins (enters at its `position`; a robot whose first event is a join is not in
+// the fleet before it) or leaves (out of service; it may join again).
+enum class FleetEventKind { kFail, kRecover, kJoin, kLeave };
+
+struct FleetEvent {
+  double time = 0;
+  std::string robot;  // a name of `robots`
+  FleetEventKind kind = FleetEventKind::kFail;
+  std::string reason;  // free text for reports; may be empty
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string source_file;  // for messages
   Map map;
   std::vector<Robot> robots;
-  std::vector<Task> tasks;  // sorted by release time by the reader
+  std::vector<Task> tasks;         // sorted by release time by the reader
+  std::vector<FleetEvent> events;  // robot faults, joins and leaves, sorted by time by the reader
   AuctionSettings auction;
   std::uint64_t seed = 1;   // for anything random in a run (ties are broken deterministically)
   double time_limit = 1e9;  // simulated minutes after which the run stops (reported)

@@ -27,11 +27,25 @@ struct Action {
   std::string robot_type;      // abstract robot type from the plan (informative); may be empty
 };
 
+// An ordering between two actions' start or end points that a finish-start edge cannot express,
+// from a temporal plan (docs/temporal.md): `to`'s point (its end if to_end, else its start) comes
+// after `from`'s point. Required concurrency gives them: an action that must run while another
+// one runs (the other's start before its start, its end before the other's end).
+struct TimedOrdering {
+  int from = 0;
+  bool from_end = false;
+  int to = 0;
+  bool to_end = false;
+};
+
 // Actions of one task with ordering edges (pred, succ): succ may start only when pred is done.
 // Boost.Graph holds the graph; validate() rejects cycles.
 struct ActionGraph {
   std::vector<Action> actions;
   std::vector<std::pair<int, int>> edges;  // indices into actions
+  // Temporal plans only: the orderings the edges do not cover (empty for classical plans; the
+  // dispatcher does not enforce them yet).
+  std::vector<TimedOrdering> timed_orderings;
 
   // Throws std::invalid_argument naming the cycle's actions, or a bad edge index.
   void validate() const;

@@ -18,8 +18,15 @@ constexpr double kTitleHeight = 24;
 constexpr double kAxisHeight = 46;  // ticks, tick labels, release marks and their labels
 constexpr double kChartGap = 24;
 constexpr double kLegendHeight = 34;
+constexpr double kLegendRow = 18;  // the legend's second row (robot faults)
 constexpr double kRightMargin = 24;
 constexpr const char* kEmergencyColour = "#d62728";
+constexpr const char* kFaultColour = "#b00000";
+
+bool is_fleet_event(EventKind kind) {
+  return kind == EventKind::kRobotFailed || kind == EventKind::kRobotLeft ||
+         kind == EventKind::kRobotRecovered || kind == EventKind::kRobotJoined;
+}
 
 // Ten distinct colours (the "category10" palette, minus the emergency red).
 constexpr const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b",
@@ -77,13 +84,16 @@ class GanttWriter {
       for (const Segment& s : run.segments) horizon_ = std::max(horizon_, s.end);
       for (const TaskOutcome& t : run.tasks) horizon_ = std::max(horizon_, t.release);
     }
+    for (const SimulationResult& run : runs) {
+      for (const Event& e : run.events) faults_ = faults_ || is_fleet_event(e.kind);
+    }
     step_ = tick_step(horizon_);
     horizon_ = std::ceil(horizon_ / step_ - 1e-9) * step_;
     plot_width_ = options.width - options.label_width - kRightMargin;
   }
 
   std::string render() {
-    double y = kLegendHeight;
+    double y = kLegendHeight + (faults_ ? kLegendRow : 0);
     std::ostringstream charts;
     for (const SimulationResult& run : runs_) {
       charts << chart(run, y);
@@ -97,6 +107,9 @@ class GanttWriter {
     svg << "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
            "patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#ffffff\"/>"
            "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#999999\" stroke-width=\"2\"/>"
+           "</pattern><pattern id=\"down\" width=\"6\" height=\"6\" "
+           "patternUnits=\"userSpaceOnUse\"><rect width=\"6\" height=\"6\" fill=\"#dddddd\"/>"
+           "<path d=\"M0 0 L6 6 M6 0 L0 6\" stroke=\"#888888\" stroke-width=\"1\"/>"
            "</pattern></defs>\n";
     svg << fmt::format("<rect width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
                        number(options_.width), number(y));
@@ -131,7 +144,8 @@ class GanttWriter {
 
   std::string legend() const {
     std::ostringstream out;
-    const double y = 10, h = options_.bar_height * 0.7;
+    double y = 10;
+    const double h = options_.bar_height * 0.7;
     double x = options_.label_width;
     out << "<g class=\"legend\">\n";
     auto item = [&](const std::string& swatch, const char* text) {
@@ -157,6 +171,18 @@ class GanttWriter {
     item(fmt::format("<path d=\"M{} {} l6 -9 l6 9 z\" fill=\"#333333\"/>", number(x + 5),
                      number(y + h)),
          "task release");
+    if (faults_) {  // robot faults, on a second row: only in charts that have some
+      x = options_.label_width;
+      y += kLegendRow;
+      item(fmt::format("<rect x=\"{}\" y=\"{}\" width=\"22\" height=\"{}\" fill=\"url(#down)\"/>",
+                       number(x), number(y), number(h)),
+           "out of service");
+      item(fmt::format("<rect x=\"{}\" y=\"{}\" width=\"22\" height=\"{}\" fill=\"{}\" "
+                       "fill-opacity=\"0.35\" stroke=\"{}\" stroke-dasharray=\"3 2\"/>",
+                       number(x), number(y), number(h), kPalette[0], kFaultColour),
+           "lost work (fault)");
+      item(fault_mark(x + 11, y + h / 2, EventKind::kRobotFailed), "robot failed");
+    }
     out << "</g>\n";
     return out.str();
   }
@@ -186,6 +212,16 @@ class GanttWriter {
       const auto row = std::find(rows.begin(), rows.end(), s.robot) - rows.begin();
       out << segment(s, rows_top + options_.row_height * row);
     }
+    for (const Event& e : run.events) {
+      if (!is_fleet_event(e.kind)) continue;
+      const auto row = std::find(rows.begin(), rows.end(), e.robot) - rows.begin();
+      if (row >= static_cast<long>(rows.size())) continue;
+      out << fmt::format(
+          "<g class=\"fault {}\" data-robot=\"{}\">{}<title>{} {:.2f} min{}</title></g>\n",
+          to_string(e.kind), escape(e.robot),
+          fault_mark(x_of(e.time), rows_top + options_.row_height * (row + 0.5), e.kind),
+          to_string(e.kind), e.time, e.detail.empty() ? "" : ": " + escape(e.detail));
+    }
     out << releases(run, axis_y);
     out << "</g>\n";
     return out.str();
@@ -211,6 +247,18 @@ class GanttWriter {
     return out.str();
   }
 
+  // A cross for a failure (red) or a leave (grey), a dot for a recovery or a join.
+  static std::string fault_mark(double x, double y, EventKind kind) {
+    if (kind == EventKind::kRobotFailed || kind == EventKind::kRobotLeft) {
+      return fmt::format(
+          "<path d=\"M{0} {1} l8 8 M{2} {1} l-8 8\" stroke=\"{3}\" stroke-width=\"2.5\"/>",
+          number(x - 4), number(y - 4), number(x + 4),
+          kind == EventKind::kRobotFailed ? kFaultColour : "#555555");
+    }
+    return fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#2ca02c\"/>", number(x),
+                       number(y));
+  }
+
   std::string segment(const Segment& s, double row_top) const {
     const double x = x_of(s.start);
     const double w = std::max(0.5, x_of(s.end) - x);
@@ -226,6 +274,20 @@ class GanttWriter {
                                             s.start, s.end, s.emergency ? " (emergency)" : "");
     std::ostringstream out;
     switch (s.kind) {
+      case SegmentKind::kDown:
+        out << fmt::format(
+            "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
+            "fill=\"url(#down)\"><title>out of service {:.2f}-{:.2f} min</title></rect>\n",
+            classes, number(x), number(bar_top), number(w), number(options_.bar_height), s.start,
+            s.end);
+        return out.str();
+      case SegmentKind::kAborted:
+        out << fmt::format(
+            "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
+            "fill-opacity=\"0.35\" stroke=\"{}\" stroke-dasharray=\"3 2\">{}</rect>\n",
+            classes, number(x), number(bar_top), number(w), number(options_.bar_height), fill,
+            kFaultColour, tooltip);
+        return out.str();
       case SegmentKind::kTravel:
         out << fmt::format(
             "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"4\" "
@@ -281,6 +343,7 @@ class GanttWriter {
   const std::vector<SimulationResult>& runs_;
   GanttOptions options_;
   std::map<std::string, std::size_t> task_index_;
+  bool faults_ = false;  // any run has fleet events: the legend explains their marks
   double horizon_ = 1;
   double step_ = 1;
   double plot_width_ = 0;

@@ -19,7 +19,8 @@ json time_or_null(double minutes) {
 
 json robot_json(const RobotMetrics& m) {
   return {{"robot", m.robot}, {"wait", m.wait}, {"travel", m.travel},
-          {"busy", m.busy},   {"idle", m.idle}, {"actions_done", m.actions_done}};
+          {"busy", m.busy},   {"idle", m.idle}, {"actions_done", m.actions_done},
+          {"down", m.down}};
 }
 
 json task_json(const TaskOutcome& t, const std::vector<const ActionOutcome*>& actions) {
@@ -63,6 +64,15 @@ json policy_json(const SimulationResult& result) {
   }
   double round_seconds = 0;
   for (const RoundStatistics& r : result.rounds) round_seconds += r.seconds;
+  // Robot faults, joins and leaves, in time order (the event log has the cancelled actions).
+  json fleet_events = json::array();
+  for (const Event& e : result.events) {
+    if (e.kind != EventKind::kRobotFailed && e.kind != EventKind::kRobotRecovered &&
+        e.kind != EventKind::kRobotJoined && e.kind != EventKind::kRobotLeft)
+      continue;
+    fleet_events.push_back(
+        {{"time", e.time}, {"robot", e.robot}, {"kind", to_string(e.kind)}, {"reason", e.detail}});
+  }
   return {{"policy", result.policy},
           {"total_wait", m.total_wait},
           {"makespan", m.makespan},
@@ -78,6 +88,9 @@ json policy_json(const SimulationResult& result) {
           {"tasks_done", m.tasks_done},
           {"tasks_total", m.tasks_total},
           {"actions_not_done", m.actions_not_done},
+          {"robot_faults", m.robot_faults},
+          {"lost_work", m.lost_work},
+          {"fleet_events", std::move(fleet_events)},
           {"rounds", result.rounds.size()},
           {"round_seconds", round_seconds},
           {"robots", std::move(robots)},

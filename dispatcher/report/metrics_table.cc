@@ -17,6 +17,11 @@ std::string minutes(double value) {
   return fmt::format("{:.2f}", value);
 }
 
+bool has_down_time(const SimulationResult& result) {
+  return std::any_of(result.metrics.robots.begin(), result.metrics.robots.end(),
+                     [](const RobotMetrics& m) { return m.down > 0; });
+}
+
 struct MetricRow {
   const char* label;
   std::function<std::string(const SimulationResult&)> cell;
@@ -57,6 +62,17 @@ std::string metrics_section(const std::vector<SimulationResult>& results) {
     for (const auto& r : results) cells.push_back(row.cell(r));
     table.add_row(std::move(cells));
   }
+  // Robot faults (scenario events, live reports): shown only for runs that had some.
+  if (std::any_of(results.begin(), results.end(),
+                  [](const auto& r) { return r.metrics.robot_faults > 0 || has_down_time(r); })) {
+    std::vector<std::string> faults{"robot faults"}, lost{"lost work (min)"};
+    for (const auto& r : results) {
+      faults.push_back(std::to_string(r.metrics.robot_faults));
+      lost.push_back(minutes(r.metrics.lost_work));
+    }
+    table.add_row(std::move(faults));
+    table.add_row(std::move(lost));
+  }
   // The paper's comparison: each policy's total waiting time against greedy's.
   if (const SimulationResult* greedy = find_policy(results, "greedy");
       greedy && results.size() > 1) {
@@ -71,10 +87,17 @@ std::string metrics_section(const std::vector<SimulationResult>& results) {
 }
 
 std::string robots_section(const SimulationResult& result) {
-  TextTable table({"robot", "wait", "travel", "busy", "idle", "actions"});
+  // The "down" column (out of service) only when some robot was.
+  const bool down = has_down_time(result);
+  std::vector<std::string> header{"robot", "wait", "travel", "busy", "idle", "actions"};
+  if (down) header.push_back("down");
+  TextTable table(header);
   for (const RobotMetrics& m : result.metrics.robots) {
-    table.add_row({m.robot, minutes(m.wait), minutes(m.travel), minutes(m.busy), minutes(m.idle),
-                   std::to_string(m.actions_done)});
+    std::vector<std::string> cells{m.robot,           minutes(m.wait),
+                                   minutes(m.travel), minutes(m.busy),
+                                   minutes(m.idle),   std::to_string(m.actions_done)};
+    if (down) cells.push_back(minutes(m.down));
+    table.add_row(std::move(cells));
   }
   return table.format();
 }

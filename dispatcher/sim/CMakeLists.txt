@@ -5,6 +5,7 @@ add_library(fleetplan_sim
   simulator.cc
   engine.cc
   external.cc
+  faults.cc
   rounds.cc
   outcomes.cc
   metrics.cc

@@ -27,10 +27,17 @@ Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool 
     robots_[r].position = scenario_.robots[r].start;
     index_robot(r);
   }
-  for (int t = 0; t < static_cast<int>(scenario_.tasks.size()); ++t) index_task(t);
+  // Plan at release: a task's actions are indexed when the source gives its graph.
+  if (options_.task_source) {
+    tasks_.resize(scenario_.tasks.size());
+    for (TaskRun& task : tasks_) task.from_source = true;
+  } else {
+    for (int t = 0; t < static_cast<int>(scenario_.tasks.size()); ++t) index_task(t);
+  }
   for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
     push(scenario_.tasks[t].release, QueuedKind::kRelease, t, 0);
   }
+  schedule_fleet_events();
   result_.policy = policy_->name();
   result_.scenario = scenario_.name;
 }
@@ -95,13 +102,24 @@ SimulationResult Engine::run() {
       // Quiet fleet, free actions left: one more round; the run ends if nobody takes any.
       if (open_reps_.empty() || allocation_round() == 0) break;
       settle(false);
+    } else if (queue_.top().kind == QueuedKind::kRobotEvent && !work_left()) {
+      break;  // only fleet events are left, and no work they could change (faults.cc)
     } else if (!process_batch()) {
       stopped = true;
       now_ = scenario_.time_limit;
       break;
     }
   }
+  // Tasks never released still get their actions, each reported as not released.
+  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+    double delay = 0;
+    std::string detail;
+    if (tasks_[t].from_source) take_from_source(t, &delay, &detail);
+  }
   finalize(stopped);
+  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+    if (!tasks_[t].reason.empty()) result_.tasks[t].reason = tasks_[t].reason;
+  }
   return std::move(result_);
 }
 
@@ -118,8 +136,16 @@ bool Engine::process_batch() {
         release(event.index);
         trigger = true;
         break;
+      case QueuedKind::kOffer:
+        offer(event.index);
+        trigger = true;
+        break;
       case QueuedKind::kArrive:
         if (event.token == robots_[event.index].token) arrive(event.index);
+        break;
+      case QueuedKind::kRobotEvent:
+        apply_fleet_event(event.index);
+        trigger = true;
         break;
       case QueuedKind::kFinish:
         if (event.token == robots_[event.index].token) {
@@ -151,12 +177,49 @@ void Engine::settle(bool trigger) {
   }
 }
 
+bool Engine::take_from_source(int t, double* delay, std::string* detail) {
+  tasks_[t].from_source = false;
+  std::optional<ReleasedTask> given = options_.task_source(t, scenario_.tasks[t], now_);
+  if (given && !given->planned) {
+    tasks_[t].reason = "not planned: " + given->reason;
+    return false;
+  }
+  if (given) {
+    scenario_.tasks[t].graph = std::move(given->graph);
+    *delay = std::max(0.0, given->delay);
+    *detail = std::move(given->detail);
+  }
+  index_task(t);
+  return true;
+}
+
 void Engine::release(int t) {
+  double delay = 0;
+  std::string detail;
+  if (tasks_[t].from_source && !take_from_source(t, &delay, &detail)) {
+    tasks_[t].released = true;  // reported, with no actions: it can never be done
+    emit_task(EventKind::kTaskReleased, t, tasks_[t].reason);
+    return;
+  }
   TaskRun& task = tasks_[t];
   task.released = true;
-  emit_task(EventKind::kTaskReleased, t,
-            fmt::format("{} actions, priority {}", task.actions.size(),
-                        static_cast<int>(scenario_.tasks[t].priority)));
+  std::string text = fmt::format("{} actions, priority {}", task.actions.size(),
+                                 static_cast<int>(scenario_.tasks[t].priority));
+  if (!detail.empty()) text += ", " + detail;
+  if (delay > 0) {
+    // Planning latency: released now, its actions wait for the plan.
+    emit_task(EventKind::kTaskReleased, t,
+              fmt::format("{}, offered at {:.3f} (planning latency {:.3f} min)", text, now_ + delay,
+                          delay));
+    push(now_ + delay, QueuedKind::kOffer, t, 0);
+    return;
+  }
+  emit_task(EventKind::kTaskReleased, t, text);
+  offer(t);
+}
+
+void Engine::offer(int t) {
+  TaskRun& task = tasks_[t];
   for (int id : task.actions) actions_[id].status = ActionStatus::kOpen;
   mark_impossible(t);
   std::vector<int> reps;
@@ -273,6 +336,7 @@ void Engine::start(int r, int action) {
   RobotRun& robot = robots_[r];
   ActionState& state = actions_[action];
   close_segment(r);
+  begin_attempt(r, action);
   robot.state = RobotState::kExecuting;
   robot.target = action;
   robot.exec_start = now_;
@@ -347,15 +411,20 @@ void Engine::close_segment(int r) {
   if (!robot.segment_open) return;
   robot.segment_open = false;
   if (now_ <= robot.segment_start) return;
-  const ActionState& state = actions_[robot.segment_action];
   Segment segment;
   segment.robot = scenario_.robots[r].name;
   segment.kind = robot.segment_kind;
   segment.start = robot.segment_start;
   segment.end = now_;
-  segment.task = scenario_.tasks[state.task].id;
-  segment.action = state.action->name;
-  segment.emergency = is_emergency(robot.segment_action);
+  if (robot.segment_action >= 0) {  // -1: out of service (kDown)
+    ActionState& state = actions_[robot.segment_action];
+    segment.task = scenario_.tasks[state.task].id;
+    segment.action = state.action->name;
+    segment.emergency = is_emergency(robot.segment_action);
+    if (segment.kind == SegmentKind::kExecute) {
+      state.exec_segments.push_back(static_cast<int>(result_.segments.size()));
+    }
+  }
   result_.segments.push_back(std::move(segment));
 }
 

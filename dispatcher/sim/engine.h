@@ -11,6 +11,7 @@
 // rounds.cc: building a policy's RoundProblem from the fleet's state and applying its answer;
 //            the static "can anybody ever do this" check at release.
 // external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
+// faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join).
 #pragma once
 
 #include <cstdint>
@@ -55,6 +56,12 @@ struct ActionState {
   double first_start = -1;
   double end = -1;
   std::string reason;
+  // Robot faults (faults.cc): the robot whose partly done work is kept - it resumes with
+  // `partial_remaining` if it starts the action again; anybody else starts afresh - and the
+  // execute segments (indices into result_.segments) of the attempt so far.
+  int partial_robot = -1;
+  double partial_remaining = 0;
+  std::vector<int> exec_segments;
 };
 
 struct RobotRun {
@@ -72,6 +79,7 @@ struct RobotRun {
   double segment_start = 0;
   int segment_action = -1;
   std::vector<double> suitability;  // per capability id; 0 = lacks it
+  int returns = 0;  // scenario `recover`/`join` events still to come: out of service for now only
 };
 
 struct TaskRun {
@@ -82,9 +90,13 @@ struct TaskRun {
   double completion = -1;
   bool done = false;
   bool missed = false;
+  bool from_source = false;  // plan at release: its graph still comes from the task source
+  std::string reason;        // why it has no actions: "not planned: ..."
 };
 
-enum class QueuedKind { kFinish = 0, kArrive = 1, kRelease = 2 };
+// kOffer: a released task's actions go on offer after its planning latency.
+// kRobotEvent: a scenario fleet event (index into scenario_.events), after the rest of its batch.
+enum class QueuedKind { kFinish = 0, kArrive = 1, kRelease = 2, kOffer = 3, kRobotEvent = 4 };
 
 struct QueuedEvent {
   double time = 0;
@@ -136,6 +148,9 @@ class Engine {
   bool process_batch();  // the events at the queue's next time; false past the time limit
   void settle(bool trigger);
   void release(int task);
+  void offer(int task);  // its actions go on offer (at release, or after a planning latency)
+  // Plan at release: the task's graph from options_.task_source, indexed; false if not planned.
+  bool take_from_source(int task, double* delay, std::string* detail);
   void arrive(int robot);
   void finish(int robot);
   void advance(int robot);
@@ -165,8 +180,20 @@ class Engine {
   void assign(int robot, int rep);
 
   // external.cc
-  void give_back(int robot, std::vector<int> reps, const std::string& reason);
+  // keep_partial: a robot fault - its partly done work waits for it (ActionState::partial_robot)
+  void give_back(int robot, std::vector<int> reps, const std::string& reason,
+                 bool keep_partial = false);
   void reoffer(int old_rep);
+
+  // faults.cc: scenario fleet events, and the out-of-service core live mode shares
+  void schedule_fleet_events();
+  void apply_fleet_event(int index);
+  void take_out_of_service(int robot, const std::string& reason, bool keep_partial);
+  void return_to_service(int robot, bool at_start);
+  bool may_serve(int robot) const;            // in service, or out with a recover/join to come
+  void begin_attempt(int robot, int action);  // a given-back action: resume or fresh start
+  bool drop_held(int action, const std::string& reason);  // impossible now; false if executing
+  bool work_left() const;  // a task to release, or an action pending, on offer or held
 
   Scenario scenario_;  // own copy: live mode appends tasks and robots
   SimulationOptions options_;

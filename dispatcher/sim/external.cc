@@ -39,12 +39,14 @@ int Engine::add_robot(Robot robot) {
     dirty_.push_back(0);
     r = static_cast<int>(robots_.size()) - 1;
   } else {
+    close_segment(r);  // its time out of service
     scenario_.robots[r] = std::move(robot);
     robots_[r] = RobotRun{};
   }
   robots_[r].position = scenario_.robots[r].start;
   robots_[r].state = RobotState::kIdle;
   index_robot(r);
+  emit(EventKind::kRobotJoined, r, -1);
   // The new robot may be able to do what is on offer, and what nobody could do so far.
   for (int id : open_reps_) {
     ActionState& rep = actions_[id];
@@ -57,28 +59,9 @@ int Engine::add_robot(Robot robot) {
 }
 
 void Engine::remove_robot(int r, const std::string& reason) {
-  RobotRun& robot = robots_[r];
-  if (robot.state == RobotState::kFailed) return;
-  std::vector<int> reps;
-  for (int id : robot.agenda) {
-    if (std::find(reps.begin(), reps.end(), actions_[id].group_rep) == reps.end()) {
-      reps.push_back(actions_[id].group_rep);
-    }
-  }
-  give_back(r, reps, reason);
-  robots_[r].state = RobotState::kFailed;
-  dirty_[r] = 0;
-  // Whatever only this robot could do becomes impossible; the rest is on offer again.
-  std::vector<std::pair<int, std::string>> work;
-  for (int id : open_reps_) {
-    if (actions_[id].status != ActionStatus::kOpen) continue;
-    std::string why;
-    compute_offer(id, &why);
-    if (!why.empty()) {
-      for (int member : actions_[id].group) work.emplace_back(member, why);
-    }
-  }
-  propagate_impossible(std::move(work));
+  if (robots_[r].state == RobotState::kFailed) return;
+  emit(EventKind::kRobotLeft, r, -1, reason);
+  take_out_of_service(r, reason, /*keep_partial=*/false);  // faults.cc, as scenario faults
   settle(true);
 }
 
@@ -113,31 +96,57 @@ void Engine::report_failed(int r, const std::string& reason) {
 void Engine::report_position(int r, const Point& point) {
   RobotRun& robot = robots_[r];
   if (scenario_.robots[r].is_fixed()) return;  // a fixed robot acts from where it stands
+  Location here{"", point, -1};
+  if (scenario_.map.is_road_map()) {
+    // On a road map a robot stands at a waypoint: distances are measured between waypoints.
+    const auto& waypoints = scenario_.map.waypoints();
+    for (int w = 0; w < static_cast<int>(waypoints.size()) && here.waypoint < 0; ++w) {
+      if (euclidean(waypoints[w].point, point) <= 1e-6) here = {waypoints[w].name, point, w};
+    }
+    if (here.waypoint < 0) {
+      throw std::invalid_argument(fmt::format(
+          "({}, {}) is not a waypoint: with a road map a position must be one", point.x, point.y));
+    }
+  }
   if (robot.state == RobotState::kTravelling) {
     // The trip goes on from here: bids measure from the reported point.
-    const double left = euclidean(point, robot.destination.point);
-    robot.position = Location{"", point, -1};
+    const double left = scenario_.map.distance(here, robot.destination);
+    robot.position = here;
     robot.depart = now_;
     robot.arrive = now_ + left / scenario_.robots[r].speed;
   } else if (robot.state == RobotState::kIdle) {
-    robot.position = Location{"", point, -1};
+    robot.position = here;
   }
 }
 
 // The robot gives back the binding groups `reps` stand for: the actions not done go back on
-// offer (whoever takes them starts them afresh), each with a cancel event.
-void Engine::give_back(int r, std::vector<int> reps, const std::string& reason) {
+// offer, each with a cancel event. Whoever takes them starts them afresh - except, after a
+// fault (keep_partial), this robot itself, which resumes with the time that was left.
+void Engine::give_back(int r, std::vector<int> reps, const std::string& reason, bool keep_partial) {
   RobotRun& robot = robots_[r];
   for (int rep : reps) {
     for (int member : actions_[rep].group) {
       ActionState& state = actions_[member];
       if (state.status != ActionStatus::kHeld || state.robot != r) continue;
+      double left = state.remaining;
       if (robot.target == member) {
-        if (robot.state == RobotState::kTravelling) robot.position = current_location(r);
+        // On a road map a robot stopped mid-trip stands where the trip began (a waypoint).
+        if (robot.state == RobotState::kTravelling && !scenario_.map.is_road_map()) {
+          robot.position = current_location(r);
+        }
+        if (robot.state == RobotState::kExecuting) {
+          left = std::max(0.0, left - (now_ - robot.exec_start));
+        }
         close_segment(r);
         ++robot.token;  // cancels a scheduled arrival or finish
         robot.state = RobotState::kIdle;
         robot.target = -1;
+      }
+      if (keep_partial && state.started) {
+        state.partial_robot = r;
+        state.partial_remaining = left;
+      } else if (state.partial_robot == r && !keep_partial) {
+        state.partial_robot = -1;
       }
       state.status = ActionStatus::kOpen;
       state.robot = -1;

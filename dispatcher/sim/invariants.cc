@@ -46,7 +46,48 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
     }
   }
 
-  // No robot doing two things at once; every execute segment by the action's robot.
+  // A robot out of service does nothing: no assignment, trip, start or completion between its
+  // robot_failed / robot_left and its robot_recovered / robot_joined. A robot whose first fleet
+  // event is a join is not in the fleet before it.
+  std::map<std::string, bool> out_of_service;
+  {
+    std::map<std::string, const FleetEvent*> first;
+    for (const FleetEvent& event : scenario.events) {
+      auto [it, inserted] = first.try_emplace(event.robot, &event);
+      if (!inserted && event.time < it->second->time) it->second = &event;
+    }
+    for (const auto& [robot, event] : first)
+      out_of_service[robot] = event->kind == FleetEventKind::kJoin;
+  }
+  for (const Event& event : result.events) {
+    switch (event.kind) {
+      case EventKind::kRobotFailed:
+      case EventKind::kRobotLeft:
+        out_of_service[event.robot] = true;
+        break;
+      case EventKind::kRobotRecovered:
+      case EventKind::kRobotJoined:
+        out_of_service[event.robot] = false;
+        break;
+      case EventKind::kAssigned:
+      case EventKind::kDeparted:
+      case EventKind::kArrived:
+      case EventKind::kStarted:
+      case EventKind::kResumed:
+      case EventKind::kPreempted:
+      case EventKind::kCompleted:
+        if (out_of_service[event.robot]) {
+          fail(fmt::format("{} out of service, yet {} {}/{} at {}", event.robot,
+                           to_string(event.kind), event.task, event.action, event.time));
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
+  // No robot doing two things at once (being out of service is one thing: kDown bars); every
+  // execute segment by the action's robot (work lost to a fault, kAborted, is not counted).
   std::map<std::string, std::vector<const Segment*>> by_robot;
   std::map<Key, double> executed;
   std::map<Key, std::set<std::string>> executors;
@@ -84,7 +125,8 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
 
   for (const Task& task : scenario.tasks) {
     const ActionGraph& graph = task.graph;
-    std::map<std::string, std::string> group_robot;
+    // Binding group -> its members' outcomes, to check that the group stays on one robot.
+    std::map<std::string, std::vector<const ActionOutcome*>> group_members;
     for (const Action& action : graph.actions) {
       auto it = outcomes.find({task.id, action.name});
       if (it == outcomes.end()) {
@@ -94,6 +136,10 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
       const ActionOutcome& outcome = *it->second;
       if (!outcome.done && outcome.reason.empty()) {
         fail(fmt::format("{}/{} not done and no reason given", task.id, action.name));
+      }
+      if (!outcome.done && !outcome.robot.empty() && out_of_service[outcome.robot]) {
+        fail(fmt::format("{}/{} left with {}, which is out of service", task.id, action.name,
+                         outcome.robot));
       }
       if (outcome.done) {
         if (outcome.start < task.release - kSlack) {
@@ -107,10 +153,29 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
         }
       }
       if (!action.binding_group.empty() && !outcome.robot.empty()) {
-        auto [g, inserted] = group_robot.try_emplace(action.binding_group, outcome.robot);
-        if (!inserted && g->second != outcome.robot) {
-          fail(fmt::format("binding group {} of task {} split between {} and {}",
-                           action.binding_group, task.id, g->second, outcome.robot));
+        group_members[action.binding_group].push_back(&outcome);
+      }
+    }
+    // A group stays on one robot; it changes hands only when its robot gave it back (a fault:
+    // the rest of the group moves on together) between the two members' executions.
+    for (auto& [group, members] : group_members) {
+      std::stable_sort(members.begin(), members.end(), [](const auto* a, const auto* b) {
+        return (a->done ? a->start : 1e300) < (b->done ? b->start : 1e300);
+      });
+      for (std::size_t k = 1; k < members.size(); ++k) {
+        const ActionOutcome& before = *members[k - 1];
+        const ActionOutcome& after = *members[k];
+        if (before.robot == after.robot) continue;
+        const double from = before.done ? before.end : 0;
+        const double to = after.done ? after.start : 1e300;
+        const bool given_back =
+            std::any_of(result.events.begin(), result.events.end(), [&](const Event& e) {
+              return e.kind == EventKind::kUnassigned && e.robot == before.robot &&
+                     e.task == task.id && e.time >= from - kSlack && e.time <= to + kSlack;
+            });
+        if (!given_back) {
+          fail(fmt::format("binding group {} of task {} split between {} and {}", group, task.id,
+                           before.robot, after.robot));
         }
       }
     }

@@ -30,6 +30,12 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
       case SegmentKind::kExecute:
         robot.busy += length;
         break;
+      case SegmentKind::kAborted:  // the robot was busy; the work was lost to a fault
+        robot.busy += length;
+        metrics.lost_work += length;
+        break;
+      case SegmentKind::kDown:  // counted below, within the makespan
+        break;
     }
   }
   for (const ActionOutcome& action : result.actions) {
@@ -41,8 +47,17 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
       ++metrics.actions_not_done;
     }
   }
+  for (const Segment& segment : result.segments) {
+    auto it = index.find(segment.robot);
+    if (segment.kind != SegmentKind::kDown || it == index.end()) continue;
+    metrics.robots[it->second].down +=
+        std::max(0.0, std::min(segment.end, metrics.makespan) - segment.start);
+  }
+  for (const Event& event : result.events)
+    metrics.robot_faults += event.kind == EventKind::kRobotFailed;
   for (RobotMetrics& robot : metrics.robots) {
-    robot.idle = std::max(0.0, metrics.makespan - robot.wait - robot.travel - robot.busy);
+    robot.idle =
+        std::max(0.0, metrics.makespan - robot.wait - robot.travel - robot.busy - robot.down);
     metrics.total_wait += robot.wait;
     metrics.total_travel += robot.travel;
     metrics.total_busy += robot.busy;

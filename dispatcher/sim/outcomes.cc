@@ -14,6 +14,11 @@ void Engine::finalize(bool stopped) {
   for (int r = 0; r < static_cast<int>(robots_.size()); ++r) close_segment(r);
   const double end = now_;
   for (ActionState& state : actions_) {
+    // Execution of an action given back (a fault) and not finished since: lost work.
+    if (state.status == ActionStatus::kOpen || state.status == ActionStatus::kImpossible) {
+      for (int k : state.exec_segments) result_.segments[k].kind = SegmentKind::kAborted;
+      state.exec_segments.clear();
+    }
     if (state.status == ActionStatus::kDone || state.status == ActionStatus::kImpossible) continue;
     const std::string holder =
         state.robot >= 0 ? fmt::format(" (held by {})", scenario_.robots[state.robot].name) : "";

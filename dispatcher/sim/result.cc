@@ -30,6 +30,14 @@ const char* to_string(EventKind kind) {
       return "deadline_missed";
     case EventKind::kActionUnassignable:
       return "action_unassignable";
+    case EventKind::kRobotFailed:
+      return "robot_failed";
+    case EventKind::kRobotRecovered:
+      return "robot_recovered";
+    case EventKind::kRobotJoined:
+      return "robot_joined";
+    case EventKind::kRobotLeft:
+      return "robot_left";
   }
   return "?";
 }
@@ -42,6 +50,10 @@ const char* to_string(SegmentKind kind) {
       return "wait";
     case SegmentKind::kExecute:
       return "execute";
+    case SegmentKind::kDown:
+      return "down";
+    case SegmentKind::kAborted:
+      return "aborted";
   }
   return "?";
 }

@@ -13,7 +13,7 @@ enum class EventKind {
   kTaskReleased,
   kAuction,             // an allocation round ran (detail: actions, bidders, iterations)
   kAssigned,            // robot now holds action
-  kUnassigned,          // robot gave an action back (e.g. a fault in a later issue)
+  kUnassigned,          // robot gave an action back (a fault, or it left the fleet)
   kDeparted,            // robot starts travelling to the action's location
   kArrived,             // robot reached the location
   kStarted,             // execution began
@@ -23,6 +23,10 @@ enum class EventKind {
   kTaskCompleted,       // last action of the task done
   kDeadlineMissed,      // a task finished after (or is still open at) its deadline
   kActionUnassignable,  // reported with a reason: no capable robot, unreachable, ...
+  kRobotFailed,         // robot out of service (a fault, detail: the reason); its actions go back
+  kRobotRecovered,      // a failed robot is back in service where it stopped
+  kRobotJoined,         // a robot entered the fleet (scenario `join`, live robot_joined)
+  kRobotLeft,           // a robot left the fleet (scenario `leave`, live robot_left)
 };
 const char* to_string(EventKind kind);
 
@@ -35,7 +39,9 @@ struct Event {
   std::string detail;  // human-readable extra information
 };
 
-enum class SegmentKind { kTravel, kWait, kExecute };
+// kDown: out of service (failed, or not in the fleet). kAborted: execution a fault interrupted
+// and whose work was thrown away (the action was started afresh, or never finished).
+enum class SegmentKind { kTravel, kWait, kExecute, kDown, kAborted };
 const char* to_string(SegmentKind kind);
 
 // One bar of the Gantt chart: robot did `kind` for `action` of `task` over [start, end).
@@ -68,15 +74,17 @@ struct TaskOutcome {
   double completion = -1;   // when its last action finished; -1 if not done
   bool done = false;
   bool deadline_missed = false;
+  std::string reason;  // why it has no actions: "not planned: <why>" (plan at release)
 };
 
 struct RobotMetrics {
   std::string robot;
-  double wait = 0;    // at an action's location, waiting for a predecessor (METHOD.md)
+  double wait = 0;  // at an action's location, waiting for a predecessor (METHOD.md)
   double travel = 0;
-  double busy = 0;    // executing
-  double idle = 0;    // makespan - wait - travel - busy
+  double busy = 0;  // executing
+  double idle = 0;  // makespan - wait - travel - busy - down
   int actions_done = 0;
+  double down = 0;  // out of service (failed, or not in the fleet) within the makespan
 };
 
 struct Metrics {
@@ -94,6 +102,8 @@ struct Metrics {
   int tasks_done = 0;
   int tasks_total = 0;
   int actions_not_done = 0;  // each reported with a reason in ActionOutcome
+  int robot_faults = 0;      // robots that failed (scenario `fail` events, live reports)
+  double lost_work = 0;      // minutes of execution thrown away by faults (kAborted segments)
 };
 
 struct RoundStatistics {

@@ -40,7 +40,7 @@ void Engine::index_robot(int r) {
 
 bool Engine::can_ever_do(int r, int rep) const {
   const Robot& robot = scenario_.robots[r];
-  if (robots_[r].state == RobotState::kFailed) return false;
+  if (!may_serve(r)) return false;  // out of service for good
   for (int id : actions_[rep].capability_ids) {
     if (robots_[r].suitability[id] <= 0) return false;
   }
@@ -62,24 +62,39 @@ void Engine::compute_offer(int id, std::string* reason) {
   ActionState& rep = actions_[id];
   rep.suitability.assign(fleet, 0.0);
   reason->clear();
-  auto in_service = [&](int r) { return robots_[r].state != RobotState::kFailed; };
+  // Out of service with a recover or join to come still counts (faults.cc).
+  auto in_service = [&](int r) { return may_serve(r); };
   for (int cap : rep.capability_ids) {
     bool anybody = false;
-    for (int r = 0; r < fleet; ++r)
-      anybody = anybody || (in_service(r) && robots_[r].suitability[cap] > 0);
+    std::string gone;  // capable robots out of service for good
+    for (int r = 0; r < fleet; ++r) {
+      if (robots_[r].suitability[cap] <= 0) continue;
+      if (in_service(r))
+        anybody = true;
+      else
+        gone += (gone.empty() ? "" : ", ") + scenario_.robots[r].name;
+    }
     if (!anybody) {
-      *reason = fmt::format("no robot has capability {}", capability_names_[cap]);
+      *reason = gone.empty() ? fmt::format("no robot has capability {}", capability_names_[cap])
+                             : fmt::format(
+                                   "no robot in service has capability {} (out of "
+                                   "service: {})",
+                                   capability_names_[cap], gone);
       return;
     }
   }
   bool capable = false;
   bool ever = false;
   bool reachable_mobile = false;
+  std::string gone;  // robots able to do it all, out of service for good
   for (int r = 0; r < fleet; ++r) {
-    if (!in_service(r)) continue;
     const bool has_all = std::all_of(rep.capability_ids.begin(), rep.capability_ids.end(),
                                      [&](int cap) { return robots_[r].suitability[cap] > 0; });
     if (!has_all) continue;
+    if (!in_service(r)) {
+      gone += (gone.empty() ? "" : ", ") + scenario_.robots[r].name;
+      continue;
+    }
     capable = true;
     if (!scenario_.robots[r].is_fixed()) reachable_mobile = true;
     if (can_ever_do(r, id)) {
@@ -94,6 +109,7 @@ void Engine::compute_offer(int id, std::string* reason) {
     *reason = reachable_mobile ? "not connected on the road map to any capable robot"
                                : "out of reach of every capable fixed robot";
   }
+  if (!ever && !gone.empty()) *reason += " (out of service: " + gone + ")";
 }
 
 void Engine::mark_impossible(int t) {
@@ -116,6 +132,7 @@ void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work)
     work.pop_back();
     ActionState& state = actions_[id];
     if (state.status == ActionStatus::kImpossible || state.status == ActionStatus::kDone) continue;
+    if (state.status == ActionStatus::kHeld && !drop_held(id, reason)) continue;
     state.status = ActionStatus::kImpossible;
     state.reason = reason;
     emit(EventKind::kActionUnassignable, -1, id, reason);

@@ -25,9 +25,14 @@
 // - A fixed robot (speed 0) never moves; it does actions within `reach` of its position.
 // - If nothing is pending but released actions are still free, one more round runs (so that a
 //   quiet fleet still picks them up); the run ends when that round assigns nothing.
+// - Plan at release (options.task_source): a task's graph comes from the source when the task
+//   is released; its actions are offered then, or `delay` minutes later (planning latency). A
+//   task the source could not plan is released without actions and reported ("not planned").
 // Deterministic: no randomness; ties go to the lower index.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,9 +41,25 @@
 
 namespace fleetplan::dispatcher {
 
+// Plan at release: what a task source gives for a task when the simulation releases it.
+struct ReleasedTask {
+  bool planned = true;  // false: the task could not be planned (`reason`); it gets no actions
+  ActionGraph graph;    // its actions, replacing the scenario's (empty) graph
+  double delay = 0;     // simulated minutes from the release until its actions are offered
+  std::string reason;   // why not planned, e.g. "unsolvable: ..."
+  std::string detail;   // added to the task's release event, e.g. "planned in 0.003 s"
+};
+// Called once per run for each task, at its release, in release order, with the simulated time
+// (and at the end of the run for a task the run never released, so that its actions are
+// reported); it may block, e.g. until the task is planned. nullopt: the task keeps the
+// scenario's graph.
+using TaskSource =
+    std::function<std::optional<ReleasedTask>(int index, const Task& task, double now)>;
+
 struct SimulationOptions {
   std::string policy = "auction";  // see policy_names()
   bool log_rounds = false;         // spdlog::debug a line per allocation round
+  TaskSource task_source;          // empty: every task has its graph from the start
 };
 
 // Runs the scenario under the policy; deterministic for a scenario (and its seed).

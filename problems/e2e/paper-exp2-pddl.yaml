@@ -9,8 +9,8 @@
 # inspect it. Each step happens at its first location argument: pick at the shelf (?at), carry /
 # place / stow where the item is handed over (?from), goto / inspect at their place. Durations
 # are table 2's, per task (`durations`), over the per-action defaults below.
-# Tasks 2, 4, 7 and 9 are given as goals over the world in `pddl.objects`; the others as
-# problem files in paper-exp2/. The action graphs are those of paper-exp2.yaml, so the dispatch
+# Tasks 2, 4, 7 and 9 are given as goals over the world in `pddl.objects` and the placeholder
+# robots fleetplan generates from the fleet's types; the others as problem files in paper-exp2/. The action graphs are those of paper-exp2.yaml, so the dispatch
 # results are the same (tests/app/e2e_test.cc checks it).
 name: paper-exp2-pddl
 description: Paper experiment 2 (table 2) planned from PDDL - ten tasks, two TurtleBot2, two UR5, one Fetch
@@ -29,8 +29,11 @@ pddl:
     stow: {capability: move, duration: 5}
     goto: {capability: move, duration: 5}
     inspect: {capability: move, duration: 4}
-  # The world of the tasks given as a goal: one mobile placeholder and the places.
-  objects: "mobile_1 - mobile nav-2 patrol-4 nav-7 patrol-9 - location"
+  # The world of the tasks given as a goal: the places. Its placeholder robots are generated
+  # from the fleet's types (one each: mobile_1, manipulator_1, humanoid_1); the Fetch, a
+  # mobile-manipulator, is the domain's humanoid (both mobile and a manipulator).
+  fleet_types: {mobile-manipulator: humanoid}
+  objects: "nav-2 patrol-4 nav-7 patrol-9 - location"
 
 # PDDL location objects -> map coordinates (only the places where steps happen).
 locations:

@@ -4,8 +4,8 @@
 // (problems/dispatch/), and that an unsolvable task is reported while the rest carries on.
 #include <gtest/gtest.h>
 
-#include "tests/app/cli_run.h"
 #include <sys/wait.h>
+#include "tests/app/cli_run.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -155,9 +155,61 @@ TEST(EndToEndTest, UnsolvableTaskIsReportedAndTheRestCarriesOn) {
   EXPECT_EQ(report["planning"]["failed"], 1);
   ASSERT_EQ(report["policies"].size(), 1u);
   const auto& auction = report["policies"][0];
+  // Planned at its release, the task that could not be planned stays in the run's outcomes.
   EXPECT_EQ(auction["tasks_done"], 2);
-  EXPECT_EQ(auction["tasks_total"], 2);
+  EXPECT_EQ(auction["tasks_total"], 3);
   EXPECT_EQ(robot_of(auction, "later", "goto"), "bot");
+  for (const auto& t : auction["tasks"]) {
+    if (t["id"] != "never") continue;
+    EXPECT_FALSE(t["done"].get<bool>());
+    EXPECT_EQ(t["reason"].get<std::string>().rfind("not planned: unsolvable", 0), 0u) << t;
+  }
+}
+
+// pddl.planning_latency: the actions of each task are offered that many minutes after its
+// release, so the response times grow by it; the dispatch itself still runs.
+TEST(EndToEndTest, PlanningLatencyDelaysTheOffers) {
+  const std::string base = slurp(kRoot + "/problems/e2e/paper-exp1-pddl.yaml");
+  const fs::path scenario = test_temp_dir() / "paper-exp1-pddl.yaml";
+  std::string text = base;
+  const std::string anchor = "  planner: {search: lama-first, time_limit: 30}\n";
+  ASSERT_NE(text.find(anchor), std::string::npos);
+  text.replace(text.find(anchor), anchor.size(), anchor + "  planning_latency: 0.5\n");
+  const std::string domain = "../../domains/factory/domain.pddl";
+  text.replace(text.find(domain), domain.size(), kRoot + "/domains/factory/domain.pddl");
+  for (const std::string problem :
+       {"paper-exp1/task1-carry-can.pddl", "paper-exp1/task2-errand.pddl"})
+    text.replace(text.find(problem), problem.size(), kRoot + "/problems/e2e/" + problem);
+  std::ofstream(scenario) << text;
+  const auto slow = run_json("run '" + scenario.string() + "' --policy auction --json");
+  const auto fast =
+      run_json("run '" + kRoot + "/problems/e2e/paper-exp1-pddl.yaml' --policy auction --json");
+  EXPECT_EQ(slow["planning"]["latency"], "0.5 min");
+  for (const auto& t : slow["planning"]["tasks"])
+    EXPECT_DOUBLE_EQ(t["offer_delay"].get<double>(), 0.5);
+  const auto& s = slow["policies"][0];
+  const auto& f = fast["policies"][0];
+  EXPECT_EQ(s["tasks_done"], 2);
+  for (const auto& t : s["tasks"]) {
+    EXPECT_GE(t["first_start"].get<double>(), t["release"].get<double>() + 0.5 - 1e-9) << t;
+  }
+  EXPECT_GT(s["mean_response"].get<double>(), f["mean_response"].get<double>());
+}
+
+// Goals over generated placeholders: mobile_1 and manipulator_1 from the fleet's types, the
+// mobile one starting docked at wp0 by the scenario's init template.
+TEST(EndToEndTest, GoalsOverGeneratedPlaceholders) {
+  const auto report =
+      run_json("run '" + kRoot + "/problems/e2e/waypoints-goals.yaml' --policy auction --json");
+  const auto& tasks = report["planning"]["tasks"];
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0]["plan"][0], "(undock mobile_1 wp0)");  // from (docked mobile_1)
+  EXPECT_EQ(tasks[1]["plan"][0], "(pick_object manipulator_1 box wp4)");
+  EXPECT_EQ(tasks[0]["actions"][0]["group"], "mobile_1");
+  const auto& auction = report["policies"][0];
+  EXPECT_EQ(auction["tasks_done"], 2);
+  EXPECT_EQ(robot_of(auction, "pick", "pick_object"), "arm");
+  EXPECT_EQ(robot_of(auction, "patrol", "undock"), robot_of(auction, "patrol", "goto_waypoint-2"));
 }
 
 TEST(EndToEndTest, ScenarioErrorsExitWithInputError) {

@@ -17,7 +17,9 @@ using fleetplan::test::CliRun;
 using fleetplan::test::slurp;
 using fleetplan::test::temp_file;
 
-CliRun run(const std::string& args) { return fleetplan::test::fleetplan(args); }
+CliRun run(const std::string& args) {
+  return fleetplan::test::fleetplan(args);
+}
 
 std::string repo(const std::string& relative) {
   return std::string(FLEETPLAN_SOURCE_DIR) + "/" + relative;
@@ -128,6 +130,78 @@ TEST(TemporalCli, ClassicalDomainsStillTakeTheClassicalRoute) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(r.out.find("makespan"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("cost"), std::string::npos) << r.out;
+}
+
+// `fleetplan validate ... --reschedule`: the planner's sequential gripper plan becomes a
+// schedule in which the two grippers work at once; it is shorter than the sequence.
+TEST(TemporalCli, RescheduleValidSequentialPlan) {
+  const std::string domain = repo("domains/gripper/domain.pddl");
+  const std::string problem = repo("problems/gripper/prob01.pddl");
+  const std::string plan = temp_file("gripper.plan", "");
+  ASSERT_EQ(run("plan " + domain + " " + problem + " --plan-file " + plan).exit_code, 0);
+  const std::string durations = temp_file("durations.yaml", "pick: 2\ndrop: 2\ndefault: 3\n");
+  const CliRun r = run("validate " + domain + " " + problem + " " + plan + " --reschedule" +
+                       " --durations " + durations);
+  ASSERT_EQ(r.exit_code, 0) << r.all();
+  EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(r.out, m, std::regex(R"(; makespan = ([0-9.]+) \(sequential ([0-9.]+)\))")))
+      << r.out;
+  const double makespan = std::stod(m[1].str()), sequential = std::stod(m[2].str());
+  EXPECT_LT(makespan, sequential) << r.out;
+  // Steps of the durations given: "[2.000]" for a pick, "[3.000]" for a move.
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(: \(pick [a-z0-9 ]+\)  \[2\.000\])")))
+      << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(: \(move [a-z0-9 ]+\)  \[3\.000\])")))
+      << r.out;
+  // Without a durations file every step lasts 1.
+  const CliRun unit = run("validate " + domain + " " + problem + " " + plan + " --reschedule");
+  ASSERT_EQ(unit.exit_code, 0) << unit.all();
+  EXPECT_EQ(unit.out.find("[2.000]"), std::string::npos) << unit.out;
+}
+
+TEST(TemporalCli, RescheduleRefusesBadInput) {
+  const std::string domain = repo("domains/gripper/domain.pddl");
+  const std::string problem = repo("problems/gripper/prob01.pddl");
+  const std::string plan = temp_file("gripper.plan", "");
+  ASSERT_EQ(run("plan " + domain + " " + problem + " --plan-file " + plan).exit_code, 0);
+  // An unknown schema in the durations file: input error at its position.
+  const CliRun bad = run("validate " + domain + " " + problem + " " + plan +
+                         " --reschedule --durations " + temp_file("d.yaml", "pik: 2\n"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.all();
+  EXPECT_NE(bad.err.find("d.yaml:1:1"), std::string::npos) << bad.err;
+  // An invalid plan is not rescheduled: exit 1 and no schedule.
+  const CliRun invalid = run("validate " + domain + " " + problem + " " +
+                             temp_file("bad.plan", "(drop ball1 roomb left)\n") + " --reschedule");
+  EXPECT_EQ(invalid.exit_code, 1) << invalid.all();
+  EXPECT_EQ(invalid.out.find("makespan"), std::string::npos) << invalid.out;
+  // A temporal plan is already scheduled.
+  EXPECT_EQ(run("validate " + kTurtleDomain + " " + kTurtleProblem + " " +
+                temp_file("t.plan", "0.000: (localise kenny)  [1.000]\n") + " --reschedule")
+                .exit_code,
+            2);
+}
+
+// The bundled temporal end-to-end scenario: both tasks planned by the temporal planner and
+// dispatched; loading at the machine comes after the machine is on, and the delivery after it.
+TEST(TemporalCli, TemporalScenarioRunsEndToEnd) {
+  const CliRun r = run("run " + repo("problems/e2e/iros-temporal.yaml") + " --policy auction");
+  ASSERT_EQ(r.exit_code, 0) << r.all();
+  const auto start_of = [&](const std::string& action) {
+    std::smatch m;
+    const std::regex line("\\n\\S+\\s+" + action + R"(\s+[0-9.]+\s+\S+ @([0-9.]+))");
+    if (!std::regex_search(r.out, m, line)) return -1.0;
+    return std::stod(m[1].str());
+  };
+  const double on = start_of("switch_machine_on"), load = start_of("wait_load_at_machine"),
+               unload = start_of("wait_unload");
+  ASSERT_GE(on, 0) << r.out;
+  ASSERT_GE(load, 0) << r.out;
+  ASSERT_GE(unload, 0) << r.out;
+  EXPECT_GE(load, on + 5 - 1e-6) << r.out;       // switching takes the plan's 5
+  EXPECT_GE(unload, load + 15 - 1e-6) << r.out;  // loading the plan's 15
+  EXPECT_GE(start_of("dock"), start_of("localise") + 60 - 1e-6) << r.out;
 }
 
 }  // namespace

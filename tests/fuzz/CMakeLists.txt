@@ -4,6 +4,7 @@
 #   fuzz_pddl_problem    parse_problem + build_task against the bundled domain it names
 #   fuzz_plan_reader     read_plan + validate_plan against a bundled task
 #   fuzz_scenario_reader the scenario reader (dispatcher/io), when that library exists
+#   fuzz_live_events     JSON lines into live mode's LiveSession (dispatcher/live)
 # pddl.dict is the keyword dictionary for the PDDL targets (-dict=).
 if(NOT FLEETPLAN_FUZZ)
   return()
@@ -26,10 +27,18 @@ if(TARGET fleetplan_io)
     LIBS fleetplan_fuzz_support fleetplan_io)
 endif()
 
+if(TARGET fleetplan_live)
+  fleetplan_add_fuzzer(fuzz_live_events SOURCES fuzz_live_events.cc
+    LIBS fleetplan_fuzz_support fleetplan_live)
+endif()
+
 # The names .ci/fuzz builds and runs, in <build>/fuzz/targets.txt.
 set(targets fuzz_pddl_domain fuzz_pddl_problem fuzz_plan_reader)
 if(TARGET fuzz_scenario_reader)
   list(APPEND targets fuzz_scenario_reader)
+endif()
+if(TARGET fuzz_live_events)
+  list(APPEND targets fuzz_live_events)
 endif()
 list(JOIN targets "\n" targets_text)
 file(WRITE ${CMAKE_BINARY_DIR}/fuzz/targets.txt "${targets_text}\n")

@@ -71,8 +71,8 @@ inline SimulationResult sample_run(const std::string& policy, double wait_scale 
   r.actions = {{"1", "pick", "arm", true, 0, 3, ""},
                {"1", "move", "mover", true, 3, 5, ""},
                {"2", "move", "", false, -1, -1, "no robot has capability <fly>"}};
-  r.tasks = {{"1", false, 0, kNoDeadline, 0, 5, true, false},
-             {"2", true, 2, 4, -1, -1, false, true}};
+  r.tasks = {{"1", false, 0, kNoDeadline, 0, 5, true, false, ""},
+             {"2", true, 2, 4, -1, -1, false, true, ""}};
   r.rounds = {{0, 2, 2, 3, 1e-5, 12.5}, {2, 1, 1, 1, 1e-5, 8}};
   Metrics& m = r.metrics;
   m.total_wait = 2 * wait_scale;

@@ -1,0 +1,207 @@
+// Fault injection: random scenarios (seeded) x every policy, each with random robot faults,
+// recoveries, leaves and late joins at random times - while robots travel, wait, execute or
+// hold preempted work. Every run must keep the invariants (check_invariants: nobody works while
+// out of service, no action held twice, binding groups whole, done actions executed for exactly
+// their duration), lose no action (each done, or not done with a reason), and be deterministic.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+
+#include "tests/dispatcher/sim/builders.h"
+
+namespace fleetplan::dispatcher {
+namespace {
+
+using namespace testing;
+
+constexpr int kScenarios = 500;
+
+struct RandomRun {
+  Scenario scenario;
+  int faults = 0;
+};
+
+// A mixed fleet (mobile robots, fixed arms, robots with both), task graphs with ordering edges
+// and binding groups, emergencies, deadlines; sometimes a road map or a time limit. Then each
+// robot lives a random life: fail/recover cycles, a leave (and maybe a join again), or a late
+// first join.
+RandomRun random_run(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  auto integer = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  RandomRun out;
+  Scenario& s = out.scenario;
+  s.name = "faults-" + std::to_string(seed);
+  const bool road = integer(0, 4) == 0;
+  std::vector<Waypoint> waypoints;
+  if (road) {
+    for (int k = 0; k < 9; ++k)
+      waypoints.push_back({"w" + std::to_string(k), {double(k % 3) * 4, double(k / 3) * 4}});
+    std::vector<RoadEdge> edges;
+    for (int k = 0; k < 9; ++k) {
+      if (k % 3 < 2 && integer(0, 5) > 0) edges.push_back({k, k + 1});
+      if (k < 6 && integer(0, 5) > 0) edges.push_back({k, k + 3});
+    }
+    s.map = Map(waypoints, edges);
+  }
+  auto place = [&]() {
+    if (!road) return at(uniform(0, 10), uniform(0, 10));
+    const int k = integer(0, 8);
+    Location location = at(waypoints[k].point.x, waypoints[k].point.y);
+    location.name = waypoints[k].name;
+    location.waypoint = k;
+    return location;
+  };
+  const int robots = integer(1, 6);
+  for (int r = 0; r < robots; ++r) {
+    const std::string name = "r" + std::to_string(r);
+    Robot robot;
+    switch (integer(0, 2)) {
+      case 0:
+        robot = mobile(name, 0, 0, uniform(0.5, 3), {{"move", uniform(0.3, 1)}});
+        break;
+      case 1:
+        robot = arm(name, 0, 0, road ? 0.5 : uniform(1, 4), {{"pick", uniform(0.3, 1)}});
+        break;
+      default:
+        robot = mobile(name, 0, 0, uniform(0.5, 3),
+                       {{"move", uniform(0.3, 1)}, {"pick", uniform(0.3, 1)}});
+    }
+    robot.start = place();
+    s.robots.push_back(robot);
+  }
+  const int tasks = integer(1, 10);
+  double release = 0;
+  for (int t = 0; t < tasks; ++t) {
+    release += uniform(0, 4);
+    std::vector<Action> actions;
+    const int n = integer(1, 4);
+    for (int a = 0; a < n; ++a) {
+      const int kind = integer(0, 20);
+      const std::string capability = kind == 0 ? "weld" : (kind % 2 ? "move" : "pick");
+      Action action = act("a" + std::to_string(a), capability, 0, 0, uniform(0, 6));
+      action.location = place();
+      if (integer(0, 3) == 0) action.binding_group = "g" + std::to_string(integer(0, 1));
+      actions.push_back(action);
+    }
+    std::vector<std::pair<int, int>> edges;
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+        if (integer(0, 2) == 0) edges.emplace_back(a, b);
+    Task spec =
+        task("t" + std::to_string(t), release, actions, edges, integer(0, 3) == 0, uniform(5, 30));
+    if (integer(0, 2) == 0) spec.deadline = release + uniform(2, 30);
+    s.tasks.push_back(spec);
+  }
+  if (integer(0, 9) == 0) s.time_limit = uniform(5, 40);
+
+  const double horizon = release + 20;
+  for (const Robot& robot : s.robots) {
+    double time = 0;
+    auto later = [&](double most) {
+      time += uniform(0, most);
+      return time;
+    };
+    switch (integer(0, 4)) {
+      case 0:  // faultless
+        break;
+      case 1:  // joins late, then maybe fails
+        s.events.push_back({later(horizon / 2), robot.name, FleetEventKind::kJoin, ""});
+        if (integer(0, 1)) {
+          s.events.push_back({later(horizon / 2), robot.name, FleetEventKind::kFail, "late fault"});
+          ++out.faults;
+        }
+        break;
+      case 2:  // leaves, maybe joins again
+        s.events.push_back({later(horizon), robot.name, FleetEventKind::kLeave, "shift over"});
+        if (integer(0, 1))
+          s.events.push_back({later(horizon / 2), robot.name, FleetEventKind::kJoin, ""});
+        break;
+      default: {  // fail / recover cycles; the last failure may be for good
+        const int cycles = integer(1, 3);
+        for (int c = 0; c < cycles; ++c) {
+          s.events.push_back({later(horizon / 2), robot.name, FleetEventKind::kFail, "fault"});
+          ++out.faults;
+          if (c + 1 < cycles || integer(0, 2) > 0)
+            s.events.push_back({later(horizon / 4), robot.name, FleetEventKind::kRecover, ""});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The parts of a run that must not change between two runs of the same scenario.
+std::string fingerprint(const SimulationResult& result) {
+  std::string text;
+  for (const Event& e : result.events) {
+    text += fmt::format("{:.9f} {} {} {}/{} {}\n", e.time, to_string(e.kind), e.robot, e.task,
+                        e.action, e.detail);
+  }
+  for (const Segment& s : result.segments) {
+    text += fmt::format("{} {} {:.9f} {:.9f}\n", s.robot, to_string(s.kind), s.start, s.end);
+  }
+  return text;
+}
+
+class FaultInjection : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FaultInjection, NothingIsLostAndTheInvariantsHold) {
+  int runs = 0, faults = 0, actions = 0, done = 0, lost = 0, resumed = 0, restarted = 0;
+  std::map<std::string, int> reasons;  // why actions were not done, by the reason's first words
+  for (std::uint64_t seed = 1; seed <= kScenarios; ++seed) {
+    const RandomRun random = random_run(seed);
+    const Scenario& scenario = random.scenario;
+    const SimulationResult result = run(scenario, GetParam());
+    ++runs;
+    faults += result.metrics.robot_faults;
+    const std::vector<std::string> problems = check_invariants(scenario, result);
+    ASSERT_TRUE(problems.empty()) << scenario.name << ": " << problems.front();
+    std::size_t expected = 0;
+    for (const Task& t : scenario.tasks) expected += t.graph.actions.size();
+    ASSERT_EQ(result.actions.size(), expected) << scenario.name;
+    for (const ActionOutcome& a : result.actions) {
+      ++actions;
+      done += a.done;
+      if (!a.done && a.reason.empty()) ++lost;
+      if (!a.done) ++reasons[a.reason.substr(0, a.reason.find_first_of("(:0123456789"))];
+    }
+    resumed += count_events(result, EventKind::kResumed);
+    for (const Segment& s : result.segments) restarted += s.kind == SegmentKind::kAborted;
+    // Deterministic: a second run gives the same events and bars (every 5th seed, for time).
+    if (seed % 5 == 0) {
+      ASSERT_EQ(fingerprint(run(scenario, GetParam())), fingerprint(result)) << scenario.name;
+    }
+  }
+  EXPECT_EQ(lost, 0);
+  EXPECT_GT(faults, kScenarios / 2) << "the generator should inject faults in most scenarios";
+  EXPECT_GT(restarted, 0);
+  EXPECT_GT(resumed, 0);
+  EXPECT_GT(done, actions / 2) << done << " of " << actions;
+  RecordProperty("scenarios", runs);
+  RecordProperty("robot_faults", faults);
+  RecordProperty("lost_actions", lost);
+  std::printf(
+      "[ %s ] %d fault-injection scenarios ran with %d lost actions: %d robot faults, %d of %d "
+      "actions done, %d resumes, %d aborted bars\n",
+      GetParam().c_str(), runs, lost, faults, done, actions, resumed, restarted);
+  for (const auto& [reason, count] : reasons)
+    std::printf("  %5d not done: %s\n", count, reason.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Policies, FaultInjection,
+                         ::testing::Values("auction", "greedy", "optimal-round"),
+                         [](const auto& param_info) {
+                           std::string name = param_info.param;
+                           for (char& c : name) c = c == '-' ? '_' : c;
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace fleetplan::dispatcher
