@@ -43,8 +43,8 @@ struct TimedOrdering {
 struct ActionGraph {
   std::vector<Action> actions;
   std::vector<std::pair<int, int>> edges;  // indices into actions
-  // Temporal plans only: the orderings the edges do not cover (empty for classical plans; the
-  // dispatcher does not enforce them yet).
+  // Temporal plans only: the orderings the edges do not cover (empty for classical plans),
+  // enforced by the dispatcher (sim/simulator.h; docs/temporal.md, "Required concurrency").
   std::vector<TimedOrdering> timed_orderings;
 
   // Throws std::invalid_argument naming the cycle's actions, or a bad edge index.

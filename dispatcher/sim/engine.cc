@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace fleetplan::dispatcher::sim_detail {
 namespace {
@@ -62,6 +63,17 @@ void Engine::index_task(int t) {
   for (const auto& [pred, succ] : graph.edges) {
     actions_[base + pred].successors.push_back(base + succ);
     ++actions_[base + succ].preds_left;
+  }
+  // Timed orderings: `to`'s start (or end) waits for `from`'s start (or end); see reach_timed.
+  const int count = static_cast<int>(graph.actions.size());
+  for (const TimedOrdering& o : graph.timed_orderings) {
+    if (o.from < 0 || o.from >= count || o.to < 0 || o.to >= count || o.from == o.to) {
+      throw std::invalid_argument(fmt::format("task {}: timed ordering {} -> {} out of range",
+                                              scenario_.tasks[t].id, o.from, o.to));
+    }
+    ActionState& from = actions_[base + o.from];
+    (o.from_end ? from.on_end : from.on_start).emplace_back(base + o.to, o.to_end);
+    ++(o.to_end ? actions_[base + o.to].end_waits : actions_[base + o.to].start_waits);
   }
   // Binding groups: the member first in topological order stands for the group.
   for (int a : order) {
@@ -169,10 +181,16 @@ void Engine::settle(bool trigger) {
     }
   }
   if (trigger && !open_reps_.empty()) allocation_round();
-  for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
-    if (dirty_[r]) {
-      dirty_[r] = 0;
-      advance(r);
+  // Until nobody is left to re-decide: a start can make another action ready (a timed ordering;
+  // without timed orderings this runs once).
+  for (bool again = true; again;) {
+    again = false;
+    for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+      if (dirty_[r]) {
+        dirty_[r] = 0;
+        again = true;
+        advance(r);
+      }
     }
   }
 }
@@ -275,6 +293,7 @@ void Engine::advance(int r) {
   if (robot.state == RobotState::kFailed) return;
   int target = choose_target(robot);
   if (robot.state == RobotState::kExecuting) {
+    if (actions_[robot.target].holding) return;  // its time is over: nothing to preempt
     // Only a ready emergency action interrupts execution (preemption), and only of a normal one.
     if (target == robot.target || is_emergency(robot.target) || !is_emergency(target)) return;
     pause(r);
@@ -337,6 +356,7 @@ void Engine::start(int r, int action) {
   ActionState& state = actions_[action];
   close_segment(r);
   begin_attempt(r, action);
+  state.holding = false;
   robot.state = RobotState::kExecuting;
   robot.target = action;
   robot.exec_start = now_;
@@ -353,6 +373,10 @@ void Engine::start(int r, int action) {
   ++robot.token;
   if (!external_)
     push(now_ + state.remaining, QueuedKind::kFinish, r, robot.token);  // live: reported
+  if (!state.start_announced) {
+    state.start_announced = true;
+    reach_timed(state.on_start);
+  }
 }
 
 void Engine::pause(int r) {
@@ -369,6 +393,18 @@ void Engine::finish(int r) {
   RobotRun& robot = robots_[r];
   const int id = robot.target;
   ActionState& state = actions_[id];
+  if (state.end_waits > 0) {
+    // A timed ordering keeps it running (e.g. a hold while another robot loads): the robot
+    // stays at its place, executing, shown as a wait segment, until the last wait is reached.
+    if (!state.holding) {
+      close_segment(r);
+      state.holding = true;
+      state.remaining = 0;
+      open_segment(r, SegmentKind::kWait, id);
+    }
+    return;
+  }
+  state.holding = false;
   close_segment(r);
   state.status = ActionStatus::kDone;
   state.remaining = 0;
@@ -395,6 +431,26 @@ void Engine::finish(int r) {
     if (robots_[other].state != RobotState::kExecuting &&
         robots_[other].state != RobotState::kFailed)
       dirty_[other] = 1;
+  }
+  reach_timed(state.on_end);
+}
+
+void Engine::reach_timed(const std::vector<std::pair<int, bool>>& targets) {
+  for (const auto& [id, at_end] : targets) {
+    ActionState& target = actions_[id];
+    if (at_end) {
+      // Still held by its robot (a fault may have given it back: it restarts later).
+      if (--target.end_waits == 0 && target.holding && target.robot >= 0 &&
+          robots_[target.robot].state == RobotState::kExecuting &&
+          robots_[target.robot].target == id)
+        finish(target.robot);
+    } else if (--target.start_waits == 0) {
+      for (int other = 0; other < static_cast<int>(robots_.size()); ++other) {
+        if (robots_[other].state != RobotState::kExecuting &&
+            robots_[other].state != RobotState::kFailed)
+          dirty_[other] = 1;
+      }
+    }
   }
 }
 

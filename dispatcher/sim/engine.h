@@ -62,6 +62,16 @@ struct ActionState {
   int partial_robot = -1;
   double partial_remaining = 0;
   std::vector<int> exec_segments;
+  // Timed orderings (ActionGraph::timed_orderings, temporal plans): this action may start only
+  // when start_waits is 0, and may end only when end_waits is 0 - at the end of its duration
+  // it holds (a wait segment, still executing) until then. on_start / on_end: the orderings
+  // whose `from` point is this action's start / end: (action, its end rather than its start).
+  int start_waits = 0;
+  int end_waits = 0;
+  std::vector<std::pair<int, bool>> on_start;
+  std::vector<std::pair<int, bool>> on_end;
+  bool start_announced = false;  // on_start applied (once, also if the action restarts)
+  bool holding = false;          // its duration is over, it waits for end_waits
 };
 
 struct RobotRun {
@@ -166,7 +176,12 @@ class Engine {
   void emit_task(EventKind kind, int task, std::string detail = {});
   void finalize(bool stopped);  // outcomes.cc
   bool is_emergency(int action) const;
-  bool ready(int action) const { return actions_[action].preds_left == 0; }
+  bool ready(int action) const {
+    return actions_[action].preds_left == 0 && actions_[action].start_waits == 0;
+  }
+  // A timed ordering's `from` point was reached: its targets' counts go down; a held action
+  // whose last end wait this was finishes now.
+  void reach_timed(const std::vector<std::pair<int, bool>>& targets);
 
   // rounds.cc
   int capability_id(const std::string& name);

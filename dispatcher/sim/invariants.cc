@@ -188,6 +188,22 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
                          after->action, after->start, before->action));
       }
     }
+    // Timed orderings: `to`'s start/end not before `from`'s (first start, end).
+    for (const TimedOrdering& o : graph.timed_orderings) {
+      if (o.from < 0 || o.to < 0 || o.from >= static_cast<int>(graph.actions.size()) ||
+          o.to >= static_cast<int>(graph.actions.size()))
+        continue;
+      const ActionOutcome* from = outcomes[{task.id, graph.actions[o.from].name}];
+      const ActionOutcome* to = outcomes[{task.id, graph.actions[o.to].name}];
+      if (!from || !to || !to->done) continue;
+      const double from_point = o.from_end ? from->end : from->start;
+      const double to_point = o.to_end ? to->end : to->start;
+      if ((o.from_end && !from->done) || (from->done && to_point < from_point - kSlack)) {
+        fail(fmt::format("{}/{} {} at {} before {}/{} {} at {} (timed ordering)", task.id,
+                         to->action, o.to_end ? "ended" : "started", to_point, task.id,
+                         from->action, o.from_end ? "ended" : "started", from_point));
+      }
+    }
     auto t = tasks.find(task.id);
     if (t == tasks.end()) {
       fail(fmt::format("task {} has no outcome", task.id));

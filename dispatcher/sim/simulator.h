@@ -12,7 +12,9 @@
 //   front (the robot serves it, then comes back to what it held). The robot works on: the first
 //   ready emergency action, else the first ready action, else the first emergency action, else
 //   the first action (for these two it goes there and waits). "Ready" = all predecessors
-//   finished.
+//   finished, and the `from` point of every timed ordering on its start reached (temporal
+//   plans; ActionGraph::timed_orderings). An action with one on its end (end -> end) is held by
+//   its robot, executing, past its duration until that point (docs/temporal.md).
 // - A waiting robot takes part in rounds (it is Available) but only for ready actions: it may
 //   serve another action and come back (METHOD.md); taking one that must wait as well would
 //   only park it elsewhere while holding work that others could do.
