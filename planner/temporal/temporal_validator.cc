@@ -41,24 +41,6 @@ bool matches(const AtomPattern& pattern, const GroundAtom& atom) {
   return true;
 }
 
-// The state as formulas see it: basic atoms plus, when the task has axioms, derived ones.
-class StateView {
- public:
-  StateView(const LiftedTask& task, FormulaEvaluator& eval)
-      : has_axioms_(!task.axioms.empty()), axioms_(task, eval) {}
-  const AtomSet& of(const AtomSet& basic) {
-    if (!has_axioms_) return basic;
-    full_ = basic;
-    axioms_.extend(full_);
-    return full_;
-  }
-
- private:
-  bool has_axioms_;
-  AxiomEvaluator axioms_;
-  AtomSet full_;
-};
-
 class Validator {
  public:
   Validator(const LiftedTemporalTask& task, const TemporalPlan& plan,
@@ -117,7 +99,7 @@ class Validator {
   const TemporalPlan& plan_;
   const TemporalValidateOptions& options_;
   FormulaEvaluator eval_;
-  StateView view_;
+  AxiomStateView view_;
   std::vector<bool> bookkeeping_;  // per predicate: a running-* atom
   std::vector<Event> events_;
   std::vector<std::vector<int>> bindings_;  // per plan step: parameters bound, the rest -1

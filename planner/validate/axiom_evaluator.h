@@ -37,4 +37,23 @@ class AxiomEvaluator {
   std::vector<int> binding_;
 };
 
+// The state as formulas see it: basic atoms plus, when the task has axioms, the derived ones
+// (recomputed on each call; without axioms the basic state itself). For the validators.
+class AxiomStateView {
+ public:
+  AxiomStateView(const LiftedTask& task, FormulaEvaluator& eval)
+      : has_axioms_(!task.axioms.empty()), axioms_(task, eval) {}
+  const AtomSet& of(const AtomSet& basic) {
+    if (!has_axioms_) return basic;
+    full_ = basic;
+    axioms_.extend(full_);
+    return full_;
+  }
+
+ private:
+  bool has_axioms_;
+  AxiomEvaluator axioms_;
+  AtomSet full_;
+};
+
 }  // namespace fleetplan::planner

@@ -77,30 +77,12 @@ std::unordered_map<std::string, int> index_by_name(const std::vector<T>& items) 
   return index;
 }
 
-// The state as formulas see it: basic atoms plus, when the task has axioms, derived ones.
-class StateView {
- public:
-  StateView(const LiftedTask& task, FormulaEvaluator& eval)
-      : has_axioms_(!task.axioms.empty()), axioms_(task, eval) {}
-  const AtomSet& of(const AtomSet& basic) {
-    if (!has_axioms_) return basic;
-    full_ = basic;
-    axioms_.extend(full_);
-    return full_;
-  }
-
- private:
-  bool has_axioms_;
-  AxiomEvaluator axioms_;
-  AtomSet full_;
-};
-
 }  // namespace
 
 ValidationReport validate_plan(const LiftedTask& task, const Plan& plan,
                                const ValidateOptions& options) {
   FormulaEvaluator eval(task);
-  StateView view(task, eval);
+  AxiomStateView view(task, eval);
   const auto actions = index_by_name(task.actions);
   const auto objects = index_by_name(task.objects);
   AtomSet state = initial_state(task);
