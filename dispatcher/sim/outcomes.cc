@@ -30,8 +30,18 @@ void Engine::finalize(bool stopped) {
       state.reason =
           "never assigned: no round gave it to a robot (no positive value c * price_base * "
           "Priority - d, or every robot that could do it stayed busy)";
+    } else if (state.holding) {
+      state.reason = fmt::format(
+          "executed but never finished: a timed ordering keeps it running until an action that "
+          "must end first is done, and that one never was{}",
+          holder);
     } else if (state.preds_left > 0) {
       state.reason = fmt::format("never started: a predecessor was never done{}", holder);
+    } else if (state.start_waits > 0) {
+      state.reason = fmt::format(
+          "never started: a timed ordering lets it start only after another action's start, "
+          "which never came{}",
+          holder);
     } else {
       state.reason = fmt::format("the run ended before it could start{}", holder);
     }

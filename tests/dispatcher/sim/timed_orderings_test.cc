@@ -86,6 +86,10 @@ TEST_P(TimedOrderings, OneRobotForBothIsReportedNotLost) {
   EXPECT_TRUE(check_invariants(scenario, result).empty());
   EXPECT_FALSE(outcome(result, "t", "hold").done);
   EXPECT_FALSE(outcome(result, "t", "load").done);
+  // Whichever it took first, the reason names the timed ordering it waits for.
+  const std::string reasons =
+      outcome(result, "t", "hold").reason + " | " + outcome(result, "t", "load").reason;
+  EXPECT_NE(reasons.find("timed ordering"), std::string::npos) << reasons;
   EXPECT_FALSE(outcome(result, "t", "hold").reason.empty());
   EXPECT_FALSE(outcome(result, "t", "load").reason.empty());
 }
