@@ -137,12 +137,7 @@ TEST_P(FaultInjection, NothingIsLostAndTheInvariantsHold) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, FaultInjection,
-                         ::testing::Values("auction", "greedy", "optimal-round"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
 
 }  // namespace
 }  // namespace fleetplan::dispatcher

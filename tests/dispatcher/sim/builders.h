@@ -1,6 +1,8 @@
 // Scenario values built in code for the simulator tests (the YAML reader is io/'s).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <string>
 #include <utility>
@@ -91,6 +93,13 @@ inline int count_events(const SimulationResult& result, EventKind kind) {
   int count = 0;
   for (const Event& event : result.events) count += event.kind == kind;
   return count;
+}
+
+// Test names for suites run under every policy: "optimal-round" -> "optimal_round".
+inline std::string policy_test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
 }
 
 }  // namespace fleetplan::dispatcher::testing

@@ -175,12 +175,7 @@ TEST_P(EveryPolicy, Deterministic) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, EveryPolicy,
-                         ::testing::Values("auction", "greedy", "optimal-round"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
 
 TEST(SimulatorTest, UnknownPolicyThrows) {
   Scenario scenario;

@@ -181,12 +181,7 @@ TEST(TimedOrderingsTest, OutOfRangeIsRejected) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, TimedOrderings,
-                         ::testing::Values("auction", "greedy", "optimal-round"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
 
 }  // namespace
 }  // namespace fleetplan::dispatcher
