@@ -1,6 +1,7 @@
 #include "bench/plan/results.h"
 
 #include "bench/common/bench_util.h"
+#include "bench/common/coverage_table.h"
 
 #include <fmt/format.h>
 
@@ -66,45 +67,27 @@ void write_row(std::ostream& out, const ResultRow& r) {
 
 void print_comparison(std::ostream& out, const std::vector<ResultRow>& ours,
                       const std::vector<ResultRow>& baseline) {
-  std::map<std::pair<std::string, std::string>, const ResultRow*> base;
-  for (const ResultRow& r : baseline) base[{r.domain, r.problem}] = &r;
-  struct Domain {
-    int instances = 0, ours = 0, theirs = 0, both = 0;
-    std::vector<double> time_ratio, cost_ratio;
-  };
-  std::map<std::string, Domain> domains;
-  Domain total;
+  const BaselineIndex<ResultRow> base(baseline);
+  print_coverage_table<ResultRow>(
+      out, ours, base, "base", "baseline",
+      {{"time ratio", [](const ResultRow& r,
+                         const ResultRow& b) { return b.wall_s > 0 ? r.wall_s / b.wall_s : -1; }},
+       {"cost ratio",
+        [](const ResultRow& r, const ResultRow& b) {
+          return b.cost > 0 ? static_cast<double>(r.cost) / static_cast<double>(b.cost) : -1;
+        }}},
+      28);
   double fast_ours = 0, fast_theirs = 0;
   int fast_count = 0, fast_solved = 0;
   for (const ResultRow& r : ours) {
-    const auto it = base.find({r.domain, r.problem});
-    const ResultRow* b = it == base.end() ? nullptr : it->second;
-    const bool we = r.status == "solved", they = b != nullptr && b->status == "solved";
-    for (Domain* d : {&domains[r.domain], &total}) {
-      ++d->instances;
-      d->ours += we;
-      d->theirs += they;
-      if (!(we && they)) continue;
-      ++d->both;
-      if (b->wall_s > 0) d->time_ratio.push_back(r.wall_s / b->wall_s);
-      if (b->cost > 0) d->cost_ratio.push_back(static_cast<double>(r.cost) / b->cost);
-    }
-    if (they && b->wall_s < 1.0) {
-      ++fast_count;
-      fast_theirs += b->wall_s;
-      fast_ours += we ? r.wall_s : 0;
-      fast_solved += we;
-    }
+    const ResultRow* b = base.find(r);
+    if (b == nullptr || b->status != "solved" || b->wall_s >= 1.0) continue;
+    const bool we = r.status == "solved";
+    ++fast_count;
+    fast_theirs += b->wall_s;
+    fast_ours += we ? r.wall_s : 0;
+    fast_solved += we;
   }
-  out << fmt::format("\n{:<28} {:>5} {:>6} {:>6} {:>5} {:>11} {:>11}\n", "domain", "inst", "ours",
-                     "base", "both", "time ratio", "cost ratio");
-  const auto line = [&](const std::string& name, const Domain& d) {
-    out << fmt::format("{:<28} {:>5} {:>6} {:>6} {:>5} {:>11} {:>11}{}\n", name, d.instances,
-                       d.ours, d.theirs, d.both, num(median(d.time_ratio), 3),
-                       num(median(d.cost_ratio), 3), d.ours < d.theirs ? "  < baseline" : "");
-  };
-  for (const auto& [name, d] : domains) line(name, d);
-  line("TOTAL", total);
   out << fmt::format(
       "\nInstances the baseline solved in under 1 s: {} (we solved {}); total wall "
       "time ours {:.2f} s, baseline {:.2f} s\n",

@@ -1,6 +1,7 @@
 #include "bench/temporal/temporal_results.h"
 
 #include "bench/common/bench_util.h"
+#include "bench/common/coverage_table.h"
 
 #include <fmt/format.h>
 
@@ -15,10 +16,6 @@
 namespace fleetplan::bench {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-}  // namespace
 
 std::vector<TemporalRow> read_temporal_results(const std::string& path) {
   std::ifstream in(path);
@@ -91,46 +88,29 @@ InstanceFiles instance_files(const std::string& benchmarks, const std::string& d
 
 void print_temporal_comparison(std::ostream& out, const std::vector<TemporalRow>& ours,
                                const std::vector<TemporalRow>& reference) {
-  std::map<std::pair<std::string, std::string>, const TemporalRow*> ref;
-  for (const TemporalRow& r : reference) ref[{r.domain, r.problem}] = &r;
-  struct Domain {
-    int instances = 0, ours = 0, theirs = 0, both = 0;
-    std::vector<double> makespan_ratio, time_ratio;
-  };
-  std::map<std::string, Domain> domains;
-  Domain total;
+  const BaselineIndex<TemporalRow> ref(reference);
+  print_coverage_table<TemporalRow>(out, ours, ref, "optic", "optic",
+                                    {{"makespan ratio",
+                                      [](const TemporalRow& r, const TemporalRow& b) {
+                                        return b.makespan > 0 ? r.makespan / b.makespan : -1;
+                                      }},
+                                     {"time ratio",
+                                      [](const TemporalRow& r, const TemporalRow& b) {
+                                        return b.wall_s > 0 ? r.wall_s / b.wall_s : -1;
+                                      }}},
+                                    44);
   double rosplan_slowest = 0, rosplan_slowest_cpu = 0;
   int rosplan_solvable = 0, rosplan_under_1s = 0, rosplan_cpu_under_1s = 0;
   for (const TemporalRow& r : ours) {
-    const auto it = ref.find({r.domain, r.problem});
-    const TemporalRow* b = it == ref.end() ? nullptr : it->second;
+    const TemporalRow* b = ref.find(r);
     const bool we = r.status == "solved", they = b != nullptr && b->status == "solved";
-    for (Domain* d : {&domains[r.domain], &total}) {
-      ++d->instances;
-      d->ours += we;
-      d->theirs += they;
-      if (!(we && they)) continue;
-      ++d->both;
-      if (b->makespan > 0) d->makespan_ratio.push_back(r.makespan / b->makespan);
-      if (b->wall_s > 0) d->time_ratio.push_back(r.wall_s / b->wall_s);
-    }
-    if (r.domain.rfind("rosplan-", 0) == 0 && (they || we)) {
-      ++rosplan_solvable;
-      rosplan_slowest = std::max(rosplan_slowest, r.wall_s);
-      rosplan_slowest_cpu = std::max(rosplan_slowest_cpu, r.cpu_s);
-      rosplan_under_1s += we && r.wall_s < 1.0;
-      rosplan_cpu_under_1s += we && r.cpu_s >= 0 && r.cpu_s < 1.0;
-    }
+    if (r.domain.rfind("rosplan-", 0) != 0 || !(they || we)) continue;
+    ++rosplan_solvable;
+    rosplan_slowest = std::max(rosplan_slowest, r.wall_s);
+    rosplan_slowest_cpu = std::max(rosplan_slowest_cpu, r.cpu_s);
+    rosplan_under_1s += we && r.wall_s < 1.0;
+    rosplan_cpu_under_1s += we && r.cpu_s >= 0 && r.cpu_s < 1.0;
   }
-  out << fmt::format("\n{:<44} {:>5} {:>5} {:>6} {:>5} {:>14} {:>11}\n", "domain", "inst", "ours",
-                     "optic", "both", "makespan ratio", "time ratio");
-  const auto line = [&](const std::string& name, const Domain& d) {
-    out << fmt::format("{:<44} {:>5} {:>5} {:>6} {:>5} {:>14} {:>11}{}\n", name, d.instances,
-                       d.ours, d.theirs, d.both, num(median(d.makespan_ratio), 3),
-                       num(median(d.time_ratio), 3), d.ours < d.theirs ? "  < optic" : "");
-  };
-  for (const auto& [name, d] : domains) line(name, d);
-  line("TOTAL", total);
   if (rosplan_solvable > 0) {
     out << fmt::format(
         "\nROSPlan files solved by either: {}; ours under 1 s wall: {}, under 1 s CPU: {}; "
