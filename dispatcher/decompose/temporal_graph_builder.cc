@@ -217,15 +217,22 @@ ActionGraph build_temporal_action_graph(const temporal::LiftedTemporalTask& lift
     } else {
       unplaced.push_back(i);
     }
+    // The first robot argument is the actor; other robot arguments must be present (IROS
+    // wait_load_at_machine ?r ?h ?m: ?h stands by at the machine while ?r is loaded).
     std::string actor;
     for (int object : step.args) {
-      if (is_of(task, task.objects.at(object).type, robot_types)) {
-        actor = task.objects[object].name;
+      if (!is_of(task, task.objects.at(object).type, robot_types)) continue;
+      const std::string& name = task.objects[object].name;
+      if (actor.empty()) {
+        actor = name;
         action.robot_type = task.types.at(task.objects[object].type).name;
         ++actor_uses[actor];
-        break;
+      } else if (name != actor && std::find(action.present.begin(), action.present.end(), name) ==
+                                      action.present.end()) {
+        action.present.push_back(name);
       }
     }
+    action.actor = actor;
     actors.push_back(actor);
     graph.actions.push_back(std::move(action));
   }

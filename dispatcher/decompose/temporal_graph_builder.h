@@ -17,6 +17,11 @@
 // plan's (the scenario overrides only where it says so). Location and actor as in
 // action_graph_builder.h; a step with no location parameter (localise ?v) takes the location of
 // its actor's previous step in the plan (else its next one).
+//
+// Robots: a step's first argument of a robot type is its actor (Action::actor; steps with the
+// same actor form a binding group); its other robot arguments are robots that must be present
+// while it runs (Action::present - IROS wait_load_at_machine ?r ?h ?m: ?h), which the dispatcher
+// holds at the step's location (sim/simulator.h).
 #pragma once
 
 #include "dispatcher/decompose/action_graph_builder.h"

@@ -35,7 +35,9 @@ struct RoundProblem {
   std::vector<OfferedAction> actions;  // in release order
   std::vector<Candidate> robots;
   // robots x actions. c_ij in (0, 1], or 0 when robot i cannot ever do j (capability missing,
-  // out of a fixed robot's reach, not connected on the road map).
+  // out of a fixed robot's reach, not connected on the road map) or may not do it now: it holds
+  // an action j must never share a robot with (temporal plans, sim/separation.h). A policy
+  // keeps those rules by never assigning a pair with c_ij = 0.
   Eigen::MatrixXd suitability;
   // robots x actions: d_ij from the robot's current position to the action's location.
   Eigen::MatrixXd distance;

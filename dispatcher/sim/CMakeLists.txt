@@ -10,6 +10,8 @@ add_library(fleetplan_sim
   outcomes.cc
   metrics.cc
   invariants.cc
+  separation.cc
+  temporal_demands.cc
 )
 target_link_libraries(fleetplan_sim PUBLIC fleetplan_policies fleetplan_model PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_sim)

@@ -101,6 +101,7 @@ void Engine::index_task(int t) {
     }
   }
   tasks_[t].left = static_cast<int>(graph.actions.size());
+  index_temporal_demands(t);  // separations and present robots (temporal_demands.cc)
 }
 
 void Engine::push(double time, QueuedKind kind, int index, std::uint64_t token) {
@@ -260,16 +261,23 @@ bool Engine::is_emergency(int action) const {
 }
 
 int Engine::choose_target(const RobotRun& robot) const {
+  // A reserved robot (Action::present) does only what must start before the action it stays
+  // for ends; else it holds at that action (the target is then an action it does not hold).
+  const bool reserved = !robot.reserved_for.empty();
+  const auto may = [&](int a) { return !reserved || reserved_may_do(robot, a); };
   for (int a : robot.agenda) {
-    if (is_emergency(a) && ready(a)) return a;
+    if (may(a) && is_emergency(a) && ready(a)) return a;
   }
   for (int a : robot.agenda) {
-    if (ready(a)) return a;
+    if (may(a) && ready(a)) return a;
   }
   for (int a : robot.agenda) {
-    if (is_emergency(a)) return a;
+    if (may(a) && is_emergency(a)) return a;
   }
-  return robot.agenda.empty() ? -1 : robot.agenda.front();
+  for (int a : robot.agenda) {
+    if (may(a)) return a;
+  }
+  return reserved ? robot.reserved_for.front() : -1;
 }
 
 Location Engine::current_location(int r) const {
@@ -294,6 +302,7 @@ void Engine::advance(int r) {
   int target = choose_target(robot);
   if (robot.state == RobotState::kExecuting) {
     if (actions_[robot.target].holding) return;  // its time is over: nothing to preempt
+    if (!robot.reserved_for.empty()) return;     // reserved: no preemption either
     // Only a ready emergency action interrupts execution (preemption), and only of a normal one.
     if (target == robot.target || is_emergency(robot.target) || !is_emergency(target)) return;
     pause(r);
@@ -312,6 +321,21 @@ void Engine::advance(int r) {
     close_segment(r);
     robot.state = RobotState::kIdle;
     robot.target = -1;
+    return;
+  }
+  if (std::find(robot.reserved_for.begin(), robot.reserved_for.end(), target) !=
+      robot.reserved_for.end()) {
+    // Reserved: to the action's location, and wait there until it ends.
+    if (robot.state == RobotState::kWaiting && target == robot.target) return;
+    robot.target = target;
+    if (!at_location(r, target)) {
+      depart(r, target);
+      return;
+    }
+    close_segment(r);
+    robot.state = RobotState::kWaiting;
+    open_segment(r, SegmentKind::kWait, target);
+    if (actions_[target].robot >= 0) dirty_[actions_[target].robot] = 1;  // it may start now
     return;
   }
   if (robot.state == RobotState::kWaiting && target == robot.target && !ready(target)) return;
@@ -413,6 +437,8 @@ void Engine::finish(int r) {
   robot.state = RobotState::kIdle;
   robot.target = -1;
   emit(EventKind::kCompleted, r, id);
+  reserve(r, id);            // a companion step: r stays for the action it serves
+  release_reservations(id);  // robots reserved for this one are free
   for (int succ : state.successors) --actions_[succ].preds_left;
   TaskRun& task = tasks_[state.task];
   if (--task.left == 0) {

@@ -12,6 +12,7 @@
 //            the static "can anybody ever do this" check at release.
 // external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
 // faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join).
+// temporal_demands.cc: separated actions and reserved (present) robots of temporal plans.
 #pragma once
 
 #include <cstdint>
@@ -72,6 +73,17 @@ struct ActionState {
   std::vector<std::pair<int, bool>> on_end;
   bool start_announced = false;  // on_start applied (once, also if the action restarts)
   bool holding = false;          // its duration is over, it waits for end_waits
+  // Temporal plans (separation.h): actions that must never be on this one's robot while both are
+  // unfinished (required concurrency, a present robot's step), with the reason naming why.
+  std::vector<std::pair<int, std::string>> separated;
+  // Action::present: the companion steps (the present robots' steps before this action); it
+  // starts only when each one's robot stands reserved at its location. reserves_for: the
+  // actions this one is the companion step of - its robot is reserved for them once it is done.
+  // must_precede: actions whose start must come before this one's end (a robot reserved for it
+  // may still do those).
+  std::vector<int> companions;
+  std::vector<int> reserves_for;
+  std::vector<int> must_precede;
 };
 
 struct RobotRun {
@@ -90,6 +102,9 @@ struct RobotRun {
   int segment_action = -1;
   std::vector<double> suitability;  // per capability id; 0 = lacks it
   int returns = 0;  // scenario `recover`/`join` events still to come: out of service for now only
+  // Actions (not its own) it must stay at, from its companion step's end until they end
+  // (Action::present): it takes no other work and waits at their location.
+  std::vector<int> reserved_for;
 };
 
 struct TaskRun {
@@ -101,6 +116,7 @@ struct TaskRun {
   bool done = false;
   bool missed = false;
   bool from_source = false;  // plan at release: its graph still comes from the task source
+  bool temporal = false;     // its graph asks something of the allocation (separation.h)
   std::string reason;        // why it has no actions: "not planned: ..."
 };
 
@@ -177,7 +193,8 @@ class Engine {
   void finalize(bool stopped);  // outcomes.cc
   bool is_emergency(int action) const;
   bool ready(int action) const {
-    return actions_[action].preds_left == 0 && actions_[action].start_waits == 0;
+    return actions_[action].preds_left == 0 && actions_[action].start_waits == 0 &&
+           (actions_[action].companions.empty() || companions_present(action));
   }
   // A timed ordering's `from` point was reached: its targets' counts go down; a held action
   // whose last end wait this was finishes now.
@@ -193,6 +210,21 @@ class Engine {
   double bid_distance(int robot, int action) const;
   int allocation_round();  // returns the number of assignments made
   void assign(int robot, int rep);
+
+  // temporal_demands.cc: separation and reserved robots (temporal plans)
+  void index_temporal_demands(int task);
+  // Every companion step done and its robot waiting, reserved, at the action's location.
+  bool companions_present(int action) const;
+  // Whether robot r may not take the group `rep` stands for: it holds an action separated from
+  // a member, or it is the only robot left for such an action on offer.
+  bool separation_blocks(int robot, int rep) const;
+  // Why nobody can ever satisfy the group's separations (empty: somebody can).
+  std::string separation_conflict(int rep) const;
+  void check_separations(const std::vector<int>& reps);  // impossible ones reported
+  void reserve(int robot, int step);                     // its companion step `step` is done
+  void release_reservations(int action);                 // the action ended, or can never be done
+  void drop_reservations(int robot);                     // it left for good
+  bool reserved_may_do(const RobotRun& robot, int action) const;
 
   // external.cc
   // keep_partial: a robot fault - its partly done work waits for it (ActionState::partial_robot)

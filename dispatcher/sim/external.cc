@@ -85,7 +85,8 @@ void Engine::report_finished(int r) {
 
 void Engine::report_failed(int r, const std::string& reason) {
   const RobotRun& robot = robots_[r];
-  if (robot.target < 0 || robot.state == RobotState::kFailed) {
+  if (robot.target < 0 || robot.state == RobotState::kFailed ||
+      actions_[robot.target].robot != r) {  // reserved: it stays with another robot's action
     throw std::invalid_argument(
         fmt::format("robot {} has no current action", scenario_.robots[r].name));
   }

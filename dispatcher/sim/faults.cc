@@ -144,6 +144,10 @@ void Engine::take_out_of_service(int r, const std::string& reason, bool keep_par
     }
   }
   propagate_impossible(std::move(work));
+  // Temporal plans: a robot reserved for an action keeps the reservation while it may come
+  // back; gone for good, the action cannot start. Separated pairs may now lack a second robot.
+  drop_reservations(r);
+  check_separations(std::vector<int>(open_reps_));
 }
 
 // Back in service: where it stopped (recover) or at its `position` (join); the next round may

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
+#include "dispatcher/sim/separation.h"
 #include "dispatcher/sim/simulator.h"
 
 namespace fleetplan::dispatcher {
@@ -14,6 +16,84 @@ namespace {
 constexpr double kSlack = 1e-6;
 
 using Key = std::pair<std::string, std::string>;  // task id, action name
+
+// When a robot held an action: from its assignment to its completion or its giving back.
+struct Holding {
+  std::string robot;
+  double from = 0;
+  double to = 1e300;  // still held at the end of the run
+};
+
+std::map<Key, std::vector<Holding>> holdings(const SimulationResult& result) {
+  std::map<Key, std::vector<Holding>> out;
+  for (const Event& event : result.events) {
+    const Key key{event.task, event.action};
+    if (event.kind == EventKind::kAssigned) {
+      out[key].push_back({event.robot, event.time});
+    } else if (event.kind == EventKind::kCompleted || event.kind == EventKind::kUnassigned) {
+      auto it = out.find(key);
+      if (it != out.end() && !it->second.empty() && it->second.back().robot == event.robot)
+        it->second.back().to = event.time;
+    }
+  }
+  return out;
+}
+
+// Temporal plans (separation.h): separated actions never held by one robot at the same time,
+// and while an action with a present robot executes, the robot that did the companion step
+// waits at it (unless that robot was out of service meanwhile).
+void check_separations(const Task& task, const SimulationResult& result,
+                       const std::map<Key, std::vector<Holding>>& held,
+                       const std::map<Key, const ActionOutcome*>& outcomes,
+                       const std::function<void(std::string)>& fail) {
+  const ActionGraph& graph = task.graph;
+  if (!has_temporal_demands(graph)) return;
+  const PointOrder order(graph);
+  const std::vector<Holding> none;
+  const auto held_by = [&](int a) -> const std::vector<Holding>& {
+    auto it = held.find({task.id, graph.actions[a].name});
+    return it == held.end() ? none : it->second;
+  };
+  for (const Separation& s : separations(graph, order)) {
+    for (const Holding& x : held_by(s.first)) {
+      for (const Holding& y : held_by(s.second)) {
+        if (x.robot == y.robot && x.from < y.to - kSlack && y.from < x.to - kSlack) {
+          fail(fmt::format("{}/{} and {}/{} both held by {} at {} ({})", task.id,
+                           graph.actions[s.first].name, task.id, graph.actions[s.second].name,
+                           x.robot, std::max(x.from, y.from), s.why));
+        }
+      }
+    }
+  }
+  for (int a = 0; a < static_cast<int>(graph.actions.size()); ++a) {
+    for (const std::string& robot : graph.actions[a].present) {
+      const int step = companion_step(graph, order, a, robot);
+      if (step < 0) continue;
+      const auto action = outcomes.find({task.id, graph.actions[a].name});
+      const auto companion = outcomes.find({task.id, graph.actions[step].name});
+      if (action == outcomes.end() || companion == outcomes.end() || !action->second->done ||
+          !companion->second->done)
+        continue;
+      const double from = action->second->start, to = action->second->end;
+      const std::string& who = companion->second->robot;
+      double covered = 0;
+      bool down = false;
+      for (const Segment& seg : result.segments) {
+        if (seg.robot != who) continue;
+        const double overlap = std::min(seg.end, to) - std::max(seg.start, from);
+        if (overlap <= 0) continue;
+        if (seg.kind == SegmentKind::kDown) down = true;
+        if (seg.kind == SegmentKind::kWait && seg.task == task.id &&
+            seg.action == graph.actions[a].name)
+          covered += overlap;
+      }
+      if (!down && covered < to - from - kSlack) {
+        fail(fmt::format("{}/{} ran [{}, {}) without {} ({}, who did {}) waiting at it", task.id,
+                         graph.actions[a].name, from, to, robot, who, graph.actions[step].name));
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -122,6 +202,7 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
     outcomes[{outcome.task, outcome.action}] = &outcome;
   std::map<std::string, const TaskOutcome*> tasks;
   for (const TaskOutcome& task : result.tasks) tasks[task.id] = &task;
+  const std::map<Key, std::vector<Holding>> held = holdings(result);
 
   for (const Task& task : scenario.tasks) {
     const ActionGraph& graph = task.graph;
@@ -204,6 +285,7 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
                          from->action, o.from_end ? "ended" : "started", from_point));
       }
     }
+    check_separations(task, result, held, outcomes, fail);
     auto t = tasks.find(task.id);
     if (t == tasks.end()) {
       fail(fmt::format("task {} has no outcome", task.id));

@@ -13,7 +13,8 @@ void Engine::finalize(bool stopped) {
   SimulationResult& result = result_;
   for (int r = 0; r < static_cast<int>(robots_.size()); ++r) close_segment(r);
   const double end = now_;
-  for (ActionState& state : actions_) {
+  for (int id = 0; id < static_cast<int>(actions_.size()); ++id) {
+    ActionState& state = actions_[id];
     // Execution of an action given back (a fault) and not finished since: lost work.
     if (state.status == ActionStatus::kOpen || state.status == ActionStatus::kImpossible) {
       for (int k : state.exec_segments) result_.segments[k].kind = SegmentKind::kAborted;
@@ -26,6 +27,10 @@ void Engine::finalize(bool stopped) {
       state.reason = fmt::format("task not released before the time limit {}", end);
     } else if (stopped) {
       state.reason = fmt::format("run stopped at the time limit {}{}", end, holder);
+    } else if (state.status == ActionStatus::kOpen && !state.separated.empty()) {
+      state.reason = fmt::format(
+          "never assigned: it must be on another robot than {} ({}), and no other robot took it",
+          actions_[state.separated.front().first].action->name, state.separated.front().second);
     } else if (state.status == ActionStatus::kOpen) {
       state.reason =
           "never assigned: no round gave it to a robot (no positive value c * price_base * "
@@ -42,6 +47,11 @@ void Engine::finalize(bool stopped) {
           "never started: a timed ordering lets it start only after another action's start, "
           "which never came{}",
           holder);
+    } else if (!state.companions.empty() && !companions_present(id)) {
+      state.reason = fmt::format(
+          "never started: it needs {} present, and the robot reserved for that never stood at "
+          "{}{}",
+          fmt::join(state.action->present, ", "), state.action->location.name, holder);
     } else {
       state.reason = fmt::format("the run ended before it could start{}", holder);
     }

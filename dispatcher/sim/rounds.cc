@@ -123,6 +123,7 @@ void Engine::mark_impossible(int t) {
     }
   }
   propagate_impossible(std::move(work));
+  check_separations(tasks_[t].actions);  // two robots needed where one can do both
 }
 
 // Whatever depends on an impossible action, or shares its binding group, is impossible too.
@@ -136,6 +137,7 @@ void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work)
     state.status = ActionStatus::kImpossible;
     state.reason = reason;
     emit(EventKind::kActionUnassignable, -1, id, reason);
+    release_reservations(id);
     const std::string because =
         fmt::format("depends on an action that cannot be done ({})", state.action->name);
     for (int succ : state.successors) work.emplace_back(succ, because);
@@ -179,6 +181,7 @@ int Engine::allocation_round() {
   for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
     const RobotRun& run = robots_[r];
     if (run.state == RobotState::kFailed) continue;
+    if (!run.reserved_for.empty()) continue;  // stays with an action (Action::present)
     const int priority =
         run.target >= 0 ? static_cast<int>(scenario_.tasks[actions_[run.target].task].priority) : 1;
     const Candidate candidate{r, availability(run.state, priority), !run.agenda.empty()};
@@ -202,6 +205,8 @@ int Engine::allocation_round() {
       if (waiting[i] && !ready(id)) continue;
       const double c = actions_[id].suitability[r];  // 0: this robot can never do it
       if (c <= 0) continue;
+      // Separated actions never on one robot at once: c = 0 for every policy (temporal plans).
+      if (separation_blocks(r, id)) continue;
       problem.suitability(i, j) = c;
       problem.distance(i, j) = bid_distance(r, id);
     }
@@ -211,6 +216,8 @@ int Engine::allocation_round() {
   for (int j = 0; j < m; ++j) {
     const int i = answer.robot_of_action[j];
     if (i < 0) continue;
+    // A policy giving one robot two separated actions in a round: the second waits.
+    if (separation_blocks(problem.robots[i].robot, problem.actions[j].id)) continue;
     assign(problem.robots[i].robot, problem.actions[j].id);
     ++assigned;
   }

@@ -15,6 +15,17 @@
 //   finished, and the `from` point of every timed ordering on its start reached (temporal
 //   plans; ActionGraph::timed_orderings). An action with one on its end (end -> end) is held by
 //   its robot, executing, past its duration until that point (docs/temporal.md).
+// - Separation (temporal plans, sim/separation.h): two actions that must overlap (required
+//   concurrency) never go to one robot: a robot that holds one of them, or is bound to it by its
+//   binding group, is given c = 0 for the other while the first is unfinished - so every policy
+//   keeps the rule - and also when it is the only robot left that could do the other. If a
+//   single robot could do either, both are reported at release with a reason naming the
+//   orderings. A fault gives an action back to the auction and lifts the block with it.
+// - Present robots (Action::present): the robot that did the present abstract robot's step
+//   before the action is reserved once that step is done - it takes part in no round, does only
+//   what must start before the action ends, and waits at the action's location (waiting time; a
+//   wait bar of that action) until the action ends; the action starts only when it stands there.
+//   The action and that step are separated (two robots).
 // - A waiting robot takes part in rounds (it is Available) but only for ready actions: it may
 //   serve another action and come back (METHOD.md); taking one that must wait as well would
 //   only park it elsewhere while holding work that others could do.
@@ -74,7 +85,8 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
 // Invariant violations (empty = none): no action held by two robots, no robot doing two
 // actions at once, dependencies respected, binding groups on one robot, every action of every
 // released task done or reported with a reason, a done action executed for exactly its
-// duration, events in time order.
+// duration, events in time order; temporal plans: timed orderings kept, separated actions never
+// held by one robot at once, a present robot waiting at its action while the action runs.
 std::vector<std::string> check_invariants(const Scenario& scenario, const SimulationResult& result);
 
 }  // namespace fleetplan::dispatcher

@@ -10,3 +10,6 @@ fleetplan_add_test(decompose_release_test
 fleetplan_add_test(decompose_temporal_test
   SOURCES temporal_graph_test.cc
   LIBS fleetplan_decompose fleetplan_temporal)
+fleetplan_add_test(decompose_present_test
+  SOURCES present_robots_test.cc
+  LIBS fleetplan_decompose fleetplan_temporal fleetplan_sim)
