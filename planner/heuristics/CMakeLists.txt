@@ -2,6 +2,9 @@
 add_library(fleetplan_heuristics
   landmark_count.cc
   landmark_graph.cc
+  landmark_literal_task.cc
+  landmark_lookahead.cc
+  landmark_rhw.cc
   lm_cut.cc
   relaxation_heuristic.cc
   relaxed_task.cc

@@ -4,14 +4,30 @@
 
 namespace fleetplan::planner {
 
+namespace {
+
+LandmarkGraphOptions graph_options(CostType cost_type, bool mutex_orderings) {
+  LandmarkGraphOptions options;
+  options.cost_type = cost_type;
+  options.mutex_orderings = mutex_orderings;
+  return options;
+}
+
+}  // namespace
+
 LandmarkCountHeuristic::LandmarkCountHeuristic(const GroundTask& task, CostType cost_type,
                                                bool preferred_operators, bool reasonable_orderings,
                                                bool mutex_orderings)
+    : LandmarkCountHeuristic(task, graph_options(cost_type, mutex_orderings), preferred_operators,
+                             reasonable_orderings) {}
+
+LandmarkCountHeuristic::LandmarkCountHeuristic(const GroundTask& task,
+                                               const LandmarkGraphOptions& graph_options,
+                                               bool preferred_operators, bool reasonable_orderings)
     : task_(&task),
       preferred_operators_(preferred_operators),
       reasonable_orderings_(reasonable_orderings),
-      graph_(task,
-             LandmarkGraphOptions{.cost_type = cost_type, .mutex_orderings = mutex_orderings}),
+      graph_(task, graph_options),
       words_(std::max(1, words_for_facts(graph_.size()))),
       scratch_(words_) {}
 
@@ -28,7 +44,7 @@ void LandmarkCountHeuristic::notify_initial_state(const StateView& state, int st
   StateWord* bits = past(state_id);
   std::fill(bits, bits + words_, 0);
   for (int i = 0; i < graph_.size(); ++i) {
-    if (state.test(graph_.landmarks()[i].fact)) set_bit({bits, std::size_t(words_)}, i);
+    if (graph_.landmarks()[i].holds(state)) set_bit({bits, std::size_t(words_)}, i);
   }
   has_past_[state_id] = 1;
 }
@@ -50,7 +66,7 @@ void LandmarkCountHeuristic::add_applicable_achievers(const Landmark& lm, const 
     const GroundOperator& op = task_->operators[o];
     if (!state.satisfies(op.precondition)) continue;
     for (const GroundEffect& e : op.effects) {
-      if (e.is_add && e.fact == lm.fact && state.satisfies(e.condition)) {
+      if (lm.achieved_by(e) && state.satisfies(e.condition)) {
         out.push_back(o);
         break;
       }
@@ -63,7 +79,7 @@ void LandmarkCountHeuristic::accept_true_landmarks(const StateView& state) {
   std::vector<int>& ordered = ordered_scratch_;
   ordered.clear();
   for (int i = 0; i < graph_.size(); ++i) {
-    if (!state.test(lms[i].fact)) continue;
+    if (!lms[i].holds(state)) continue;
     if (reasonable_orderings_ && !lms[i].reasonable_parents.empty()) {
       ordered.push_back(i);
     } else {
@@ -92,7 +108,7 @@ int LandmarkCountHeuristic::compute(const StateView& state, int state_id,
     bool needed;
     if (!reached.test(i)) {
       needed = true;
-    } else if (state.test(lm.fact)) {
+    } else if (lm.holds(state)) {
       needed = false;
     } else {
       needed = lm.is_goal;
@@ -102,6 +118,11 @@ int LandmarkCountHeuristic::compute(const StateView& state, int state_id,
     }
     if (!needed) continue;
     if (lm.achievers.empty()) return kDeadEnd;  // must be reached again, and nothing adds it
+    // Never reached, and nothing can reach it before it first holds (as Fast Downward's
+    // lmcount: reachability from the initial state, not from this one).
+    if (!reached.test(i) && !lm.true_in_initial_state && lm.first_achievers.empty()) {
+      return kDeadEnd;
+    }
     h += std::max(lm.min_cost == kDeadEnd ? 1 : lm.min_cost, 1);
     if (preferred != nullptr && preferred_operators_) {
       add_applicable_achievers(lm, state, *preferred);

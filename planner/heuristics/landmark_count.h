@@ -7,6 +7,9 @@
 // greedy-necessary parent of a landmark still to reach. With reasonable orderings p -> q, a q
 // reached before p is not remembered (as LAMA accepts a landmark only after its parents): it
 // will be needed again after p.
+// A disjunctive landmark (LandmarkFactory::kRhw) is reached when any of its facts holds, a
+// "not f" landmark when f is false. Dead end (as Fast Downward's lmcount): a needed landmark
+// without achievers, or one never reached whose achievers none can reach before it holds.
 // Preferred operators (LAMA 2008/2011's "pref=true"; Fast Downward's lama-first has them off):
 // the operators applicable in the state that achieve a landmark needed now.
 #pragma once
@@ -25,6 +28,8 @@ class LandmarkCountHeuristic : public Heuristic {
   LandmarkCountHeuristic(const GroundTask& task, CostType cost_type,
                          bool preferred_operators = false, bool reasonable_orderings = true,
                          bool mutex_orderings = false);
+  LandmarkCountHeuristic(const GroundTask& task, const LandmarkGraphOptions& graph_options,
+                         bool preferred_operators, bool reasonable_orderings = true);
   int compute(const StateView& state, int state_id, std::vector<OperatorId>* preferred) override;
   std::string name() const override { return "lmcount"; }
   bool offers_preferred() const override { return preferred_operators_; }

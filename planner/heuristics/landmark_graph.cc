@@ -6,6 +6,7 @@
 #include <deque>
 #include <iterator>
 
+#include "planner/heuristics/landmark_rhw.h"
 #include "planner/heuristics/relaxed_task.h"
 
 namespace fleetplan::planner {
@@ -170,6 +171,73 @@ Label added_by_all_achievers(const GroundTask& task, const Landmark& lm) {
 
 LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions& options)
     : landmark_of_fact_(task.num_facts(), -1) {
+  if (options.factory == LandmarkFactory::kRhw) {
+    build_rhw(task, options);
+  } else {
+    build_h1(task, options);
+  }
+}
+
+void LandmarkGraph::build_rhw(const GroundTask& task, const LandmarkGraphOptions& options) {
+  const RelaxedTask relaxed(task, options.cost_type);
+  const std::vector<PropId> init = relaxed.initial_props();
+  {
+    // The goal must be relaxed-reachable: back-chaining assumes every landmark has an achiever.
+    const std::vector<char> reached = reachable_without(relaxed, init, -1);
+    std::vector<char> prop(relaxed.num_props(), 0);
+    for (PropId p : init) prop[p] = 1;
+    for (std::size_t r = 0; r < reached.size(); ++r) {
+      if (!reached[r]) continue;
+      const RelaxedOperator& op = relaxed.ops()[r];
+      for (const PropId* e = relaxed.eff_begin(op); e != relaxed.eff_end(op); ++e) prop[*e] = 1;
+    }
+    for (PropId g : relaxed.goal()) goal_reachable_ = goal_reachable_ && prop[g];
+    if (!goal_reachable_) return;
+  }
+  std::vector<FactId> init_facts;
+  for (PropId p : init) {
+    if (p < task.num_facts()) init_facts.push_back(p);
+  }
+  RhwStatistics stats;
+  landmarks_ = find_rhw_landmarks(task, init_facts, options.rhw, options.cost_type, &stats);
+  if (stats.unreachable) {
+    spdlog::info("RHW landmarks: a landmark is unreachable, the task is unsolvable");
+    goal_reachable_ = false;
+  }
+  for (int i = 0; i < size(); ++i) {
+    for (FactId f : landmarks_[i].facts) {
+      if (f >= 0) landmark_of_fact_[f] = i;
+    }
+  }
+  for (int i = 0; i < size(); ++i) {
+    num_orderings_ += static_cast<int>(landmarks_[i].natural_parents.size() +
+                                       landmarks_[i].greedy_necessary_parents.size());
+    for (int parent : landmarks_[i].greedy_necessary_parents) {
+      landmarks_[parent].greedy_necessary_children.push_back(i);
+    }
+  }
+  add_reasonable_orderings(task, options.mutex_orderings);
+  spdlog::info(
+      "RHW landmarks: {} ({} disjunctive), {} orderings ({} greedy-necessary, {} from "
+      "lookahead), {} reasonable; {} explorations, {} mutex groups{}",
+      size(), stats.disjunctive, num_orderings_, stats.greedy_necessary, stats.lookahead,
+      num_reasonable_, stats.explorations, task.mutex_groups.size(),
+      stats.approximate ? " (budget exhausted: approximate first achievers)" : "");
+  if (spdlog::should_log(spdlog::level::debug)) {
+    for (const Landmark& lm : landmarks_) {
+      std::string names;
+      for (FactId f : lm.facts) {
+        names += (names.empty() ? "" : " | ") +
+                 (f >= 0 ? task.facts[f].name : "not " + task.facts[~f].name);
+      }
+      spdlog::debug("landmark {}{}{}: {} first achievers, {} greedy-necessary parents", names,
+                    lm.is_goal ? " (goal)" : "", lm.true_in_initial_state ? " (initial)" : "",
+                    lm.first_achievers.size(), lm.greedy_necessary_parents.size());
+    }
+  }
+}
+
+void LandmarkGraph::build_h1(const GroundTask& task, const LandmarkGraphOptions& options) {
   const RelaxedTask relaxed(task, options.cost_type);
   std::vector<Label> label;
   std::vector<char> reached;
@@ -190,6 +258,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions&
     landmark_of_fact_[p] = static_cast<int>(landmarks_.size());
     Landmark lm;
     lm.fact = p;
+    lm.facts = {p};
     lm.true_in_initial_state = in_init[p] != 0;
     landmarks_.push_back(std::move(lm));
   }
@@ -260,7 +329,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions&
 void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_orderings) {
   std::vector<char> is_goal(task.num_facts(), 0);
   for (const Landmark& lm : landmarks_) {
-    if (lm.is_goal) is_goal[lm.fact] = 1;
+    if (lm.is_goal && !lm.disjunctive && lm.fact >= 0) is_goal[lm.fact] = 1;
   }
   // mutex_with[f]: the facts sharing a mutex group with f (a group's facts can never hold
   // together, so making f true makes them false).
@@ -285,7 +354,8 @@ void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_
   std::vector<std::vector<int>> before(size());  // before[q]: landmarks p with p -> q
   for (int p = 0; p < size(); ++p) {
     const Landmark& lm = landmarks_[p];
-    if (lm.true_in_initial_state) continue;  // reached from the start: would never hold q back
+    if (lm.true_in_initial_state) continue;       // reached from the start: would never hold q back
+    if (lm.disjunctive || lm.fact < 0) continue;  // disjunctions and "not f": no test here
     if (!mutex_orderings && !lm.is_goal) continue;
     // Facts made false whenever p is achieved (the interference test of Hoffmann, Porteous &
     // Sebastia, as Fast Downward's reasonable_orders_hps): what every achiever of p deletes,
@@ -296,6 +366,7 @@ void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_
       interfering = unite(interfering, falsified_by(e));
     }
     for (int x : lm.greedy_necessary_parents) {
+      if (landmarks_[x].disjunctive || landmarks_[x].fact < 0) continue;
       interfering = unite(interfering, deleted_by_all_achievers(task, landmarks_[x]));
       interfering = unite(interfering, falsified_by(landmarks_[x].fact));
     }

@@ -16,6 +16,9 @@
 // achiever of p adds, or with a greedy-necessary parent of p. That option is off by default:
 // measured, it loses parking (pfile09-033: 3.5 s -> timeout) and gains nowhere (see
 // bench/plan/README.md).
+// LandmarkGraphOptions::factory = kRhw builds the landmarks with RHW's back-chaining instead
+// (planner/heuristics/landmark_rhw.h), with disjunctive landmarks: a landmark is then a set of
+// facts, reached when any of them holds.
 #pragma once
 
 #include <vector>
@@ -26,7 +29,9 @@
 namespace fleetplan::planner {
 
 struct Landmark {
-  FactId fact = 0;
+  FactId fact = 0;            // facts[0]
+  std::vector<FactId> facts;  // sorted; one unless disjunctive; ~f is "f is false" (RHW only)
+  bool disjunctive = false;
   bool is_goal = false;
   bool true_in_initial_state = false;
   std::vector<OperatorId> achievers;        // ground operators with an add effect on fact
@@ -36,15 +41,46 @@ struct Landmark {
   std::vector<int> greedy_necessary_children;
   std::vector<int> reasonable_parents;  // landmarks to reach before this goal (see above)
   int min_cost = 0;  // cheapest achiever under the graph's CostType (0 if true initially)
+
+  bool holds(const StateView& state) const {
+    for (FactId f : facts) {
+      if (f >= 0 ? state.test(f) : !state.test(~f)) return true;
+    }
+    return false;
+  }
+  // Does this effect make the landmark true?
+  bool achieved_by(const GroundEffect& e) const {
+    for (FactId f : facts) {
+      if (f >= 0 ? (e.is_add && e.fact == f) : (!e.is_add && e.fact == ~f)) return true;
+    }
+    return false;
+  }
+};
+
+enum class LandmarkFactory {
+  kH1,   // h^m (m=1) label propagation, fact landmarks only
+  kRhw,  // Richter, Helmert & Westphal 2008, with disjunctive landmarks (landmark_rhw.h)
+};
+
+// Options of the RHW factory (landmark_rhw.h).
+struct RhwOptions {
+  bool disjunctive = true;       // disjunctive landmarks (facts of one predicate)
+  int max_disjunction_size = 4;  // larger disjunctions are too weak to be worth it (as LAMA)
+  bool lookahead = true;         // landmarks a mutex group's transition graph must pass through
+  // Relaxed explorations cost landmarks x relaxed-task size; above this, every achiever counts
+  // as a first achiever (fewer, still sound landmarks).
+  long long max_work = 50'000'000;  // about 3 s on a loaded machine
 };
 
 struct LandmarkGraphOptions {
   CostType cost_type = CostType::kOne;
+  LandmarkFactory factory = LandmarkFactory::kH1;
   // First achievers need one relaxed exploration per landmark; above this many
   // landmarks x relaxed-task size, every achiever counts as a first achiever.
   long long max_first_achiever_work = 200'000'000;
   // Reasonable orderings from every landmark, with the mutex groups (see above).
   bool mutex_orderings = false;
+  RhwOptions rhw;
 };
 
 class LandmarkGraph {
@@ -53,7 +89,7 @@ class LandmarkGraph {
 
   const std::vector<Landmark>& landmarks() const { return landmarks_; }
   int size() const { return static_cast<int>(landmarks_.size()); }
-  // Landmark index of a fact, -1 if the fact is no landmark.
+  // Landmark index of a fact (of the disjunctive landmark it is part of), -1 if none.
   int find(FactId fact) const { return landmark_of_fact_[fact]; }
   // False when some goal is unreachable even in the delete relaxation.
   bool goal_reachable() const { return goal_reachable_; }
@@ -61,6 +97,8 @@ class LandmarkGraph {
   int num_reasonable_orderings() const { return num_reasonable_; }
 
  private:
+  void build_h1(const GroundTask& task, const LandmarkGraphOptions& options);
+  void build_rhw(const GroundTask& task, const LandmarkGraphOptions& options);
   void add_reasonable_orderings(const GroundTask& task, bool mutex_orderings);
 
   std::vector<Landmark> landmarks_;

@@ -1,104 +1,104 @@
 #include "planner/heuristics/relaxation_heuristic.h"
 
 #include <algorithm>
-#include <functional>
 
 namespace fleetplan::planner {
 
 RelaxationExploration::RelaxationExploration(const GroundTask& task, CostType cost_type)
     : relaxed_(task, cost_type),
-      prop_cost_(relaxed_.num_props()),
-      supporter_(relaxed_.num_props()),
-      unsatisfied_(relaxed_.ops().size()),
-      op_cost_(relaxed_.ops().size()) {
-  for (const RelaxedOperator& op : relaxed_.ops()) initial_unsatisfied_.push_back(op.num_pre());
-}
-
-void RelaxationExploration::push(int cost, PropId p) {
-  if (cost < kBucketLimit) {
-    if (cost >= static_cast<int>(buckets_.size())) buckets_.resize(cost + 1);
-    buckets_[cost].push_back(p);
-    bucket_ = std::min(bucket_, cost);
-    ++queued_;
-  } else {
-    heap_.emplace_back(cost, p);
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      props_(relaxed_.num_props()),
+      op_state_(relaxed_.ops().size()),
+      is_goal_(relaxed_.num_props(), 0) {
+  effect_offsets_.push_back(0);
+  for (const RelaxedOperator& op : relaxed_.ops()) {
+    initial_sum_state_.push_back({op.num_pre(), op.cost});
+    initial_max_state_.push_back({op.num_pre(), 0});
+    op_cost_.push_back(op.cost);
+    effects_.insert(effects_.end(), relaxed_.eff_begin(op), relaxed_.eff_end(op));
+    effect_offsets_.push_back(static_cast<int>(effects_.size()));
+  }
+  for (PropId g : relaxed_.goal()) {
+    if (!is_goal_[g]) ++num_goal_props_;
+    is_goal_[g] = 1;
   }
 }
 
-bool RelaxationExploration::pop(int& cost, PropId& p) {
-  if (queued_ > 0) {
-    while (buckets_[bucket_].empty()) ++bucket_;
-    cost = bucket_;
-    p = buckets_[bucket_].back();
-    buckets_[bucket_].pop_back();
-    --queued_;
-    return true;
-  }
-  if (heap_.empty()) return false;
-  std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-  cost = heap_.back().first;
-  p = heap_.back().second;
-  heap_.pop_back();
-  return true;
+int RelaxationExploration::explore(const StateView& state, Combine combine, bool stop_at_goals) {
+  return combine == Combine::kSum ? explore_impl<Combine::kSum>(state, stop_at_goals)
+                                  : explore_impl<Combine::kMax>(state, stop_at_goals);
 }
 
-int RelaxationExploration::explore(const StateView& state, Combine combine) {
-  const auto& ops = relaxed_.ops();
-  std::fill(prop_cost_.begin(), prop_cost_.end(), kRelaxedInfinity);
-  std::fill(supporter_.begin(), supporter_.end(), -1);
-  std::copy(initial_unsatisfied_.begin(), initial_unsatisfied_.end(), unsatisfied_.begin());
-  std::fill(op_cost_.begin(), op_cost_.end(), 0);
-  heap_.clear();
-  bucket_ = 0;
+template <RelaxationExploration::Combine kCombine>
+int RelaxationExploration::explore_impl(const StateView& state, bool stop_at_goals) {
+  std::fill(props_.begin(), props_.end(), PropState{kRelaxedInfinity, -1});
+  const auto& initial = kCombine == Combine::kSum ? initial_sum_state_ : initial_max_state_;
+  std::copy(initial.begin(), initial.end(), op_state_.begin());
+  queue_.clear();
+  PropState* const props = props_.data();
+  OpState* const op_state = op_state_.data();
+  const int* const offsets = effect_offsets_.data();
+  const PropId* const effects = effects_.data();
   const auto fire = [&](int op_index) {
-    const RelaxedOperator& op = ops[op_index];
-    const int cost = std::min(op_cost_[op_index] + op.cost, kRelaxedInfinity);
-    for (const PropId* e = relaxed_.eff_begin(op); e != relaxed_.eff_end(op); ++e) {
-      if (cost < prop_cost_[*e]) {
-        prop_cost_[*e] = cost;
-        supporter_[*e] = op_index;
-        push(cost, *e);
+    int cost = op_state[op_index].cost;  // h^add: the operator's cost is in already
+    if constexpr (kCombine == Combine::kMax) {
+      cost = std::min(cost + op_cost_[op_index], kRelaxedInfinity);
+    }
+    for (const PropId* e = effects + offsets[op_index]; e != effects + offsets[op_index + 1]; ++e) {
+      PropState& target = props[*e];
+      if (cost < target.cost) {
+        target.cost = cost;
+        target.supporter = op_index;
+        queue_.push(cost, *e);
       }
     }
   };
   relaxed_.state_props(state, state_props_);
   for (PropId p : state_props_) {
-    prop_cost_[p] = 0;
-    push(0, p);
+    props[p].cost = 0;
+    queue_.push(0, p);
   }
   for (int op_index : relaxed_.unconditioned_ops()) fire(op_index);
 
+  int goals_left = num_goal_props_;
+  if (stop_at_goals && goals_left == 0) return 0;
   int cost = 0;
   PropId p = 0;
-  while (pop(cost, p)) {
-    if (cost > prop_cost_[p]) continue;  // stale entry
+  while (queue_.pop(cost, p)) {
+    if (cost > props[p].cost) continue;  // stale entry
+    if (stop_at_goals && is_goal_[p] && --goals_left == 0) break;
     for (const int* c = relaxed_.consumers_begin(p); c != relaxed_.consumers_end(p); ++c) {
-      int& acc = op_cost_[*c];
-      acc = combine == Combine::kSum ? std::min(acc + cost, kRelaxedInfinity) : std::max(acc, cost);
-      if (--unsatisfied_[*c] == 0) fire(*c);
+      OpState& o = op_state[*c];
+      if constexpr (kCombine == Combine::kSum) {
+        o.cost = std::min(o.cost + cost, kRelaxedInfinity);
+      } else {
+        o.cost = std::max(o.cost, cost);
+      }
+      if (--o.unsatisfied == 0) fire(*c);
     }
   }
   int goal_cost = 0;
   for (PropId g : relaxed_.goal()) {
-    if (prop_cost_[g] == kRelaxedInfinity) return kRelaxedInfinity;
-    goal_cost = combine == Combine::kSum ? std::min(goal_cost + prop_cost_[g], kRelaxedInfinity)
-                                         : std::max(goal_cost, prop_cost_[g]);
+    if (props[g].cost == kRelaxedInfinity) return kRelaxedInfinity;
+    if constexpr (kCombine == Combine::kSum) {
+      goal_cost = std::min(goal_cost + props[g].cost, kRelaxedInfinity);
+    } else {
+      goal_cost = std::max(goal_cost, props[g].cost);
+    }
   }
   return goal_cost;
 }
 
 bool RelaxationExploration::goal_reachable(const StateView& state) {
-  return explore(state, Combine::kMax) != kRelaxedInfinity;
+  return explore(state, Combine::kMax, true) != kRelaxedInfinity;
 }
 
 int AdditiveHeuristic::compute(const StateView& state, int, std::vector<OperatorId>*) {
-  const int h = exploration_.explore(state, RelaxationExploration::Combine::kSum);
+  const int h = exploration_.explore(state, RelaxationExploration::Combine::kSum, true);
   return h == kRelaxedInfinity ? kDeadEnd : h;
 }
 
 int MaxHeuristic::compute(const StateView& state, int, std::vector<OperatorId>*) {
-  const int h = exploration_.explore(state, RelaxationExploration::Combine::kMax);
+  const int h = exploration_.explore(state, RelaxationExploration::Combine::kMax, true);
   return h == kRelaxedInfinity ? kDeadEnd : h;
 }
 
@@ -108,20 +108,21 @@ FFHeuristic::FFHeuristic(const GroundTask& task, CostType cost_type)
       marked_prop_(exploration_.relaxed().num_props(), 0) {}
 
 int FFHeuristic::compute(const StateView& state, int, std::vector<OperatorId>* preferred) {
-  const int h_add = exploration_.explore(state, RelaxationExploration::Combine::kSum);
+  const int h_add = exploration_.explore(state, RelaxationExploration::Combine::kSum, true);
   if (h_add == kRelaxedInfinity) return kDeadEnd;
   const RelaxedTask& relaxed = exploration_.relaxed();
   const auto& ops = relaxed.ops();
 
-  // Backchain from the goal through the cheapest achievers (h^add supporters).
-  std::fill(marked_prop_.begin(), marked_prop_.end(), 0);
+  // Backchain from the goal through the cheapest achievers (h^add supporters), iteratively.
   touched_ops_.clear();
+  touched_props_.clear();
   stack_.assign(relaxed.goal().begin(), relaxed.goal().end());
   while (!stack_.empty()) {
     const PropId p = stack_.back();
     stack_.pop_back();
     if (marked_prop_[p]) continue;
     marked_prop_[p] = 1;
+    touched_props_.push_back(p);
     const int s = exploration_.supporter(p);
     if (s < 0 || marked_op_[s]) continue;
     marked_op_[s] = 1;
@@ -131,6 +132,7 @@ int FFHeuristic::compute(const StateView& state, int, std::vector<OperatorId>* p
       if (!marked_prop_[*q]) stack_.push_back(*q);
     }
   }
+  for (PropId p : touched_props_) marked_prop_[p] = 0;
   int h = 0;
   for (int s : touched_ops_) {
     const RelaxedOperator& op = ops[s];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/heuristics/bucket_queue.h"
 #include "planner/heuristics/heuristic.h"
 #include "planner/heuristics/relaxed_task.h"
 
@@ -24,33 +25,50 @@ class RelaxationExploration {
   RelaxationExploration(const GroundTask& task, CostType cost_type);
 
   // Explores from `state`; returns the cost of the goal (combined like preconditions), or
-  // kRelaxedInfinity if some goal proposition is unreachable.
-  int explore(const StateView& state, Combine combine);
+  // kRelaxedInfinity if some goal proposition is unreachable. With `stop_at_goals` the
+  // exploration ends as soon as the last goal proposition is popped (as Fast Downward's): the
+  // goal cost and the cost and supporter of every proposition costing no more than it are the
+  // same as without stopping (costs are final when popped, supporters change only on a strictly
+  // lower cost), which is all h^add, h^max and h^FF read; other propositions may be left at a
+  // tentative cost.
+  int explore(const StateView& state, Combine combine, bool stop_at_goals = false);
 
-  int prop_cost(PropId p) const { return prop_cost_[p]; }
-  int supporter(PropId p) const { return supporter_[p]; }  // -1: true in the state or unreached
+  int prop_cost(PropId p) const { return props_[p].cost; }
+  // The relaxed operator that reached `p` cheapest; -1: true in the state or unreached.
+  int supporter(PropId p) const { return props_[p].supporter; }
   const RelaxedTask& relaxed() const { return relaxed_; }
 
   // Reachability from `state`, ignoring costs: is every goal proposition reachable?
   bool goal_reachable(const StateView& state);
 
  private:
-  RelaxedTask relaxed_;
-  std::vector<int> prop_cost_;
-  std::vector<int> supporter_;
-  std::vector<int> unsatisfied_;  // per relaxed op: preconditions not reached yet
-  std::vector<int> op_cost_;      // per relaxed op: combined precondition cost so far
-  // Priority queue of (cost, proposition): one bucket per cost below kBucketLimit (the
-  // common case with unit or small costs), a binary heap above.
-  static constexpr int kBucketLimit = 1 << 16;
-  void push(int cost, PropId p);
-  bool pop(int& cost, PropId& p);
-  std::vector<std::vector<PropId>> buckets_;
-  int bucket_ = 0;        // lowest bucket that may be non-empty
-  std::size_t queued_ = 0;  // entries in the buckets
-  std::vector<std::pair<int, PropId>> heap_;
+  template <Combine kCombine>
+  int explore_impl(const StateView& state, bool stop_at_goals);
 
-  std::vector<int> initial_unsatisfied_;
+  // Per proposition and per relaxed operator, side by side so that one cache line serves both
+  // fields; reset from a template before every exploration (no allocation per evaluation).
+  struct PropState {
+    int cost;
+    int supporter;
+  };
+  struct OpState {
+    int unsatisfied;  // preconditions not reached yet
+    int cost;         // h^add: the operator's cost plus its preconditions' so far; h^max: their max
+  };
+
+  RelaxedTask relaxed_;
+  std::vector<PropState> props_;
+  std::vector<OpState> op_state_;
+  std::vector<OpState> initial_sum_state_, initial_max_state_;
+  // What firing an operator reads, in arrays indexed by operator (4 bytes each) rather than
+  // RelaxedOperator (28 bytes): on large tasks nearly every operator fires in every exploration,
+  // and these reads are its cache misses.
+  std::vector<int> op_cost_;
+  std::vector<int> effect_offsets_;  // effects of op i: effects_[offsets[i], offsets[i + 1])
+  std::vector<PropId> effects_;
+  std::vector<char> is_goal_;  // per proposition
+  int num_goal_props_ = 0;     // distinct goal propositions
+  BucketQueue queue_;
   std::vector<PropId> state_props_;
 };
 
@@ -86,6 +104,7 @@ class FFHeuristic : public Heuristic {
   std::vector<char> marked_op_;    // per relaxed op: in the relaxed plan
   std::vector<char> marked_prop_;  // per proposition: already backchained
   std::vector<int> touched_ops_;
+  std::vector<PropId> touched_props_;  // to unmark without clearing every proposition
   std::vector<PropId> stack_;
 };
 

@@ -1,6 +1,7 @@
 #include "planner/heuristics/relaxed_task.h"
 
 #include <algorithm>
+#include <bit>
 
 namespace fleetplan::planner {
 
@@ -111,8 +112,14 @@ std::vector<PropId> RelaxedTask::relaxed_condition(const Condition& c) const {
 
 void RelaxedTask::state_props(const StateView& state, std::vector<PropId>& out) const {
   out.clear();
-  for (FactId f = 0; f < num_facts_; ++f) {
-    if (state.test(f)) out.push_back(f);
+  // Word by word, lowest set bit first: ascending fact order, touching only the true facts.
+  const auto words = state.words();
+  for (std::size_t w = 0; w < words.size(); ++w) {
+    for (StateWord bits = words[w]; bits != 0; bits &= bits - 1) {
+      const FactId f = static_cast<FactId>(w) * kBitsPerWord + std::countr_zero(bits);
+      if (f >= num_facts_) break;
+      out.push_back(f);
+    }
   }
   for (const auto& [d, neg] : negated_derived_) {
     if (!state.test(d)) out.push_back(neg);

@@ -13,7 +13,12 @@ LazySearch::LazySearch(const GroundTask& task, SearchOptions options)
       options_(std::move(options)),
       model_(task),
       registry_(task.num_facts()),
-      heuristics_(options_.heuristics, options_.preferred, task.num_operators()) {}
+      heuristics_(options_.heuristics, options_.preferred, task.num_operators()) {
+  for (const GroundOperator& op : task.operators) {
+    real_cost_.push_back(op.cost);
+    search_cost_.push_back(adjusted_cost(task, op, options_.cost_type));
+  }
+}
 
 SearchResult LazySearch::search() {
   SearchResult result;
@@ -53,8 +58,8 @@ SearchResult LazySearch::search() {
     if (options_.operator_order_successors) std::sort(applicable.begin(), applicable.end());
     const long long g = space_[current].g, real_g = space_[current].real_g;
     for (OperatorId op : applicable) {
-      if (real_g + task_.operators[op].cost >= options_.bound) continue;
-      const long long succ_g = g + adjusted_cost(task_, task_.operators[op], options_.cost_type);
+      if (real_g + real_cost_[op] >= options_.bound) continue;
+      const long long succ_g = g + search_cost_[op];
       for (int i = 0; i < heuristics_.size(); ++i) {
         keys[i] = make_open_key(options_.greedy, options_.weight, succ_g, current_h[i]);
       }
@@ -72,9 +77,8 @@ SearchResult LazySearch::search() {
       ++stats.generated;
       stats.registered_states = registry_.size();
       const StateView succ_state = registry_.get(succ);
-      const GroundOperator& op = task_.operators[e.op];
-      const long long succ_g = space_[e.parent].g + adjusted_cost(task_, op, options_.cost_type);
-      const long long succ_real_g = space_[e.parent].real_g + op.cost;
+      const long long succ_g = space_[e.parent].g + search_cost_[e.op];
+      const long long succ_real_g = space_[e.parent].real_g + real_cost_[e.op];
       SearchNode& node = space_[succ];
       const bool reopen =
           !is_new && options_.reopen_closed && node.status != NodeStatus::kDead && succ_g < node.g;

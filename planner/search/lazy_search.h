@@ -33,6 +33,9 @@ class LazySearch : public SearchAlgorithm {
   StateRegistry registry_;
   SearchSpace space_;
   HeuristicSet heuristics_;
+  // Per operator: its real cost and its cost under options_.cost_type, in flat arrays (a
+  // GroundOperator is large: reading its cost for every applicable operator misses the cache).
+  std::vector<int> real_cost_, search_cost_;
 };
 
 }  // namespace fleetplan::planner

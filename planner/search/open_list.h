@@ -34,9 +34,10 @@ class AlternationOpenList {
   // `use_preferred`.
   AlternationOpenList(int num_heuristics, bool use_preferred, int boost)
       : num_heuristics_(num_heuristics), boost_(boost) {
-    for (int i = 0; i < num_heuristics; ++i) sublists_.push_back({i, false, {}, 0, 0});
+    for (int i = 0; i < num_heuristics; ++i) sublists_.push_back({i, false, {}, 0, 0, nullptr, {}});
     if (use_preferred) {
-      for (int i = 0; i < num_heuristics; ++i) sublists_.push_back({i, true, {}, 0, 0});
+      for (int i = 0; i < num_heuristics; ++i)
+        sublists_.push_back({i, true, {}, 0, 0, nullptr, {}});
     }
   }
 
@@ -46,7 +47,13 @@ class AlternationOpenList {
       if (s.preferred_only && !preferred) continue;
       const OpenKey& k = keys[s.heuristic];
       if (k.dead_end) continue;
-      s.buckets[{k.primary, k.secondary}].push_back(entry);
+      // The successors of one state mostly share their key: skip the map lookup for them.
+      const std::pair<long long, long long> key{k.primary, k.secondary};
+      if (s.last_bucket == nullptr || s.last_key != key) {
+        s.last_bucket = &s.buckets[key];
+        s.last_key = key;
+      }
+      s.last_bucket->push_back(entry);
       ++s.size;
     }
   }
@@ -69,7 +76,10 @@ class AlternationOpenList {
     const auto first = best->buckets.begin();
     Entry e = first->second.front();
     first->second.pop_front();
-    if (first->second.empty()) best->buckets.erase(first);
+    if (first->second.empty()) {
+      if (best->last_bucket == &first->second) best->last_bucket = nullptr;
+      best->buckets.erase(first);
+    }
     --best->size;
     return e;
   }
@@ -94,6 +104,8 @@ class AlternationOpenList {
     std::map<std::pair<long long, long long>, std::deque<Entry>> buckets;
     long long priority = 0;
     std::size_t size = 0;
+    std::deque<Entry>* last_bucket = nullptr;  // the bucket of last_key (map nodes are stable)
+    std::pair<long long, long long> last_key{};
   };
 
   int num_heuristics_;

@@ -37,11 +37,16 @@ struct Phase {
 
 // LAMA's pair of heuristics: h^FF (preferred operators) and landmark count.
 Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType search_costs,
-                 bool greedy, int weight, bool landmark_preferred = false) {
+                 bool greedy, int weight, bool landmark_preferred = false,
+                 LandmarkFactory factory = LandmarkFactory::kH1, bool mutex_orderings = false) {
   Phase p;
   p.lazy = true;
   p.add(std::make_unique<FFHeuristic>(task, heuristic_costs), true);
-  p.add(std::make_unique<LandmarkCountHeuristic>(task, heuristic_costs, landmark_preferred), true);
+  LandmarkGraphOptions graph;
+  graph.cost_type = heuristic_costs;
+  graph.factory = factory;
+  graph.mutex_orderings = mutex_orderings;
+  p.add(std::make_unique<LandmarkCountHeuristic>(task, graph, landmark_preferred), true);
   p.options.cost_type = search_costs;
   p.options.greedy = greedy;
   p.options.weight = weight;
@@ -94,6 +99,16 @@ bool lama_first_mutex(const GroundTask& task, int i, Phase& p) {
   p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
   p.owned[1] = std::make_unique<LandmarkCountHeuristic>(task, CostType::kOne, false, true, true);
   p.options.heuristics[1] = p.options.preferred[1] = p.owned[1].get();
+  return true;
+}
+
+// With RHW landmarks (disjunctive and "not f" ones included) instead of the h^1 ones;
+// kMutex: reasonable orderings from every landmark, with the mutex groups.
+template <bool kMutex>
+bool lama_first_rhw(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1, false, LandmarkFactory::kRhw,
+                 kMutex);
   return true;
 }
 
@@ -164,6 +179,10 @@ constexpr ConfigInfo kConfigs[] = {
      lama_first_trie},
     {"lama-first-mutex", "lama-first with reasonable orderings from mutex groups (as FD's HPS)",
      false, lama_first_mutex},
+    {"lama-first-rhw", "lama-first with RHW landmarks (disjunctive ones too)", false,
+     lama_first_rhw<false>},
+    {"lama-first-rhw-mutex", "lama-first-rhw with reasonable orderings from mutex groups", false,
+     lama_first_rhw<true>},
     {"lama",
      "anytime LAMA: lama-first, then lazy weighted A* w=5,3,2,1, better plans until the "
      "time limit",

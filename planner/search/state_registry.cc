@@ -5,9 +5,9 @@
 namespace fleetplan::planner {
 
 StateRegistry::StateRegistry(int num_facts)
-    : words_(std::max(1, words_for_facts(num_facts))), table_(1024, kNoState) {}
+    : words_(std::max(1, words_for_facts(num_facts))), table_(1024, 0) {}
 
-std::uint64_t StateRegistry::hash(const StateWord* bits) const {
+std::uint32_t StateRegistry::hash(const StateWord* bits) const {
   // splitmix64-style mixing of each word, combined; cheap and good enough for open addressing.
   std::uint64_t h = 0x9e3779b97f4a7c15ULL;
   for (int w = 0; w < words_; ++w) {
@@ -19,7 +19,7 @@ std::uint64_t StateRegistry::hash(const StateWord* bits) const {
   }
   h ^= h >> 32;
   h *= 0xd6e8feb86659fd93ULL;
-  return h ^ (h >> 32);
+  return static_cast<std::uint32_t>(h ^ (h >> 32));
 }
 
 bool StateRegistry::equal(StateId id, const StateWord* bits) const {
@@ -33,24 +33,27 @@ bool StateRegistry::equal(StateId id, const StateWord* bits) const {
 std::pair<StateId, bool> StateRegistry::insert(std::span<const StateWord> bits) {
   if (static_cast<std::size_t>(num_states_) * 2 >= table_.size()) grow();
   const std::size_t mask = table_.size() - 1;
-  std::size_t slot = hash(bits.data()) & mask;
-  while (table_[slot] != kNoState) {
-    if (equal(table_[slot], bits.data())) return {table_[slot], false};
+  const std::uint32_t h = hash(bits.data());
+  std::size_t slot = h & mask;
+  while (table_[slot] != 0) {
+    const Slot s = table_[slot];
+    if (slot_hash(s) == h && equal(slot_id(s), bits.data())) return {slot_id(s), false};
     slot = (slot + 1) & mask;
   }
   const StateId id = num_states_++;
-  table_[slot] = id;
+  table_[slot] = make_slot(h, id);
   data_.insert(data_.end(), bits.begin(), bits.end());
   return {id, true};
 }
 
 void StateRegistry::grow() {
-  std::vector<StateId> bigger(table_.size() * 2, kNoState);
+  std::vector<Slot> bigger(table_.size() * 2, 0);
   const std::size_t mask = bigger.size() - 1;
-  for (StateId id = 0; id < num_states_; ++id) {
-    std::size_t slot = hash(data_.data() + static_cast<std::size_t>(id) * words_) & mask;
-    while (bigger[slot] != kNoState) slot = (slot + 1) & mask;
-    bigger[slot] = id;
+  for (Slot s : table_) {
+    if (s == 0) continue;
+    std::size_t slot = slot_hash(s) & mask;
+    while (bigger[slot] != 0) slot = (slot + 1) & mask;
+    bigger[slot] = s;
   }
   table_.swap(bigger);
 }

@@ -1,5 +1,5 @@
 fleetplan_add_test(search_test
-  SOURCES state_test.cc search_test.cc
+  SOURCES state_test.cc search_test.cc open_list_test.cc
   LIBS fleetplan_search)
 
 # Golden plans on real files: needs the parser, grounder and validator.
