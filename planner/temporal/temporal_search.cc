@@ -19,14 +19,28 @@ namespace {
 
 // The classical task minus the operators search never applies (unusable instances); timed
 // literal stand-ins stay so that positive timed literals count as reachable. `original[i]` is
-// the operator of the temporal task that relaxed operator i stands for.
-GroundTask relaxation_task(const GroundTemporalTask& t, std::vector<OperatorId>& original) {
+// the operator of the temporal task that relaxed operator i stands for (the same in both
+// relaxations).
+//
+// With `invariants`, a start snap also needs its action's over-all condition, as in POPF's
+// relaxed planning graph (the invariant must hold as the action starts; search checks it
+// there). Without it the relaxed plan of turn-and-open turns a doorknob with any robot from any
+// room, and its helpful starts are ones search rejects: hill climbing fails at once and
+// best-first search is blind to where the robots are.
+GroundTask relaxation_task(const GroundTemporalTask& t, bool invariants,
+                           std::vector<OperatorId>* original) {
   GroundTask relaxed = t.task;
   relaxed.operators.clear();
   for (OperatorId op = 0; op < t.task.num_operators(); ++op) {
     if (t.kind[op] == Kind::kUnusable) continue;
     relaxed.operators.push_back(t.task.operators[op]);
-    original.push_back(op);
+    if (original != nullptr) original->push_back(op);
+    if (!invariants || t.kind[op] != Kind::kStart) continue;
+    std::vector<FactId>& pre = relaxed.operators.back().precondition.pos;
+    const std::vector<FactId>& invariant = t.actions[t.durative_of[op]].invariant.pos;
+    pre.insert(pre.end(), invariant.begin(), invariant.end());
+    std::sort(pre.begin(), pre.end());
+    pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
   }
   return relaxed;
 }
@@ -39,8 +53,10 @@ class TemporalSearch {
         task_(task.task),
         options_(options),
         stats_(stats),
-        relaxed_(relaxation_task(task, original_)),
-        ff_(relaxed_, CostType::kOne) {}
+        relaxed_plain_(relaxation_task(task, false, &original_)),
+        relaxed_invariant_(relaxation_task(task, true, nullptr)),
+        ff_plain_(relaxed_plain_, CostType::kOne),
+        ff_invariant_(relaxed_invariant_, CostType::kOne) {}
 
   TemporalPlan run();
 
@@ -55,8 +71,10 @@ class TemporalSearch {
   // h^FF and the helpful actions; kDeadEnd when the relaxation cannot reach the goal.
   int evaluate(SearchNode& node);
   void check_limits();
-  // Enforced hill climbing: nullptr (and no throw) when it gets stuck.
-  std::unique_ptr<SearchNode> hill_climb(std::unique_ptr<SearchNode> root);
+  // Enforced hill climbing: nullptr (and no throw) when it gets stuck or has expanded `budget`
+  // nodes.
+  std::unique_ptr<SearchNode> hill_climb(std::unique_ptr<SearchNode> root,
+                                         std::size_t budget = std::size_t(-1));
   // Greedy best-first search; with a finite `bound`, nodes whose makespan cannot beat it are
   // pruned and at most `budget` nodes expanded (then nullptr).
   std::unique_ptr<SearchNode> best_first(std::unique_ptr<SearchNode> root,
@@ -76,8 +94,12 @@ class TemporalSearch {
   const TemporalSearchOptions& options_;
   TemporalSearchStatistics& stats_;
   std::vector<OperatorId> original_;
-  GroundTask relaxed_;
-  FFHeuristic ff_;
+  GroundTask relaxed_plain_, relaxed_invariant_;
+  // The heuristic of the current phase: first the plain snap relaxation (start snaps without
+  // their over-all conditions), and when hill climbing on it fails, the one with them (see
+  // run()). `ff_` points at one of the two.
+  FFHeuristic ff_plain_, ff_invariant_;
+  FFHeuristic* ff_ = &ff_plain_;
   // Two queues as in Fast Downward's lazy/eager search with preferred operators: every node, and
   // the nodes reached by a helpful action of the relaxed plan; popped alternately, the
   // preferred one `boost_` more times after every improvement of the best h.
@@ -95,7 +117,7 @@ class TemporalSearch {
 int TemporalSearch::evaluate(SearchNode& node) {
   ++stats_.generated;
   std::vector<OperatorId> helpful;
-  node.h = ff_.compute(StateView(node.state), -1, &helpful);
+  node.h = ff_->compute(StateView(node.state), -1, &helpful);
   if (node.h == kDeadEnd) {
     ++stats_.dead_ends;
     return kDeadEnd;
@@ -187,8 +209,10 @@ std::vector<std::unique_ptr<SearchNode>> TemporalSearch::expand(const SearchNode
   return children;
 }
 
-std::unique_ptr<SearchNode> TemporalSearch::hill_climb(std::unique_ptr<SearchNode> root) {
+std::unique_ptr<SearchNode> TemporalSearch::hill_climb(std::unique_ptr<SearchNode> root,
+                                                       std::size_t budget) {
   if (evaluate(*root) == kDeadEnd) return nullptr;
+  const std::size_t limit = stats_.expanded + std::min(budget, std::size_t(-1) - stats_.expanded);
   int best = root->h;
   SeenSet seen{key_of(*root)};
   std::deque<std::unique_ptr<SearchNode>> frontier;
@@ -196,6 +220,7 @@ std::unique_ptr<SearchNode> TemporalSearch::hill_climb(std::unique_ptr<SearchNod
   while (!frontier.empty()) {
     std::unique_ptr<SearchNode> node = std::move(frontier.front());
     frontier.pop_front();
+    if (stats_.expanded >= limit) return nullptr;
     check_limits();
     for (auto& child : expand(*node, true, seen)) {
       if (is_goal(*child)) return std::move(child);
@@ -243,16 +268,35 @@ std::unique_ptr<SearchNode> TemporalSearch::best_first(std::unique_ptr<SearchNod
 
 TemporalPlan TemporalSearch::run() {
   std::unique_ptr<SearchNode> root = make_root(t_);
-  stats_.initial_h = ff_.compute(StateView(root->state), -1, nullptr);
+  stats_.initial_h = ff_->compute(StateView(root->state), -1, nullptr);
   if (is_goal(*root)) return {};
   // POPF's scheme: enforced hill climbing on helpful actions, then complete best-first search.
+  // Hill climbing runs on the plain relaxation first (it leads floor-tile and the IROS delivery
+  // straight to their plans), then restarts on the one with invariants at the starts, which
+  // best-first search keeps: on turn-and-open the plain one's helpful actions are ones search
+  // rejects, and its estimates ignore where the robots are.
   std::unique_ptr<SearchNode> goal;
   if (options_.hill_climbing) {
-    goal = hill_climb(std::make_unique<SearchNode>(*root));
-    if (!goal) spdlog::debug("temporal search: hill climbing failed, best-first from the start");
+    goal = hill_climb(std::make_unique<SearchNode>(*root), options_.plain_climb_expansions);
+    if (!goal) {
+      spdlog::debug("temporal search: hill climbing failed ({} expanded), again with invariants",
+                    stats_.expanded);
+      ff_ = &ff_invariant_;
+      goal = hill_climb(std::make_unique<SearchNode>(*root));
+    }
+    if (!goal) {
+      spdlog::debug("temporal search: hill climbing failed ({} expanded), best-first search",
+                    stats_.expanded);
+    }
   }
-  if (!goal) goal = best_first(std::make_unique<SearchNode>(*root));
+  if (!goal) {
+    ff_ = &ff_invariant_;
+    goal = best_first(std::make_unique<SearchNode>(*root));
+  }
+  // The improvement searches keep the heuristic that found the first plan.
   if (!goal) throw Unsolvable("temporal search: no plan (search space exhausted)");
+  spdlog::debug("temporal search: first plan, makespan {:.3f} ({} expanded)",
+                makespan_bound(t_, *goal), stats_.expanded);
   // Anytime improvement of the makespan, within a budget of expansions.
   std::size_t budget = options_.improvement_expansions;
   try {

@@ -12,7 +12,10 @@
 //
 // As POPF: enforced hill climbing on h^FF of the snap-action relaxation (planner/heuristics)
 // with its helpful actions, and when that gets stuck, greedy best-first search from the start
-// with a second queue for helpful successors. Duplicate states (same facts and timed-literal
+// with a second queue for helpful successors. Two relaxations: the plain one (a start snap needs
+// its at-start condition only) for a first, bounded hill climbing, then the one where a start
+// also needs the action's over-all condition (POPF's relaxed planning graph) for a second hill
+// climbing and the best-first search. Duplicate states (same facts and timed-literal
 // index) are pruned, as POPF does, which costs completeness only where timing alone differs.
 // The plan's times are the STN's earliest times, its makespan their maximum.
 #pragma once
@@ -30,6 +33,11 @@ struct TemporalSearchOptions {
   double time_limit_seconds = 0;           // 0: none
   // Enforced hill climbing on helpful actions first (as POPF); best-first search if it fails.
   bool hill_climbing = true;
+  // Hill climbing first runs on the plain snap relaxation and gives up after this many
+  // expansions, then restarts on the relaxation with the over-all conditions at the starts.
+  // Where the plain one leads to a plan it does so at once (floor-tile, IROS: a few hundred);
+  // where it does not (turn-and-open) it can wander for tens of thousands.
+  std::size_t plain_climb_expansions = 5000;
   // After the first plan: best-first searches for a shorter makespan, pruning by the best one
   // found, until this many expansions in all (0: keep the first plan).
   std::size_t improvement_expansions = 1000;

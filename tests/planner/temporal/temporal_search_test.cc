@@ -102,7 +102,12 @@ INSTANTIATE_TEST_SUITE_P(
                "floor-tile-temporal-satisficing/instances/instance-1.pddl", 23.008 * 1.4},
         // One domain file per instance. OPTIC x 1.25 (we find 178.039).
         Golden{"openstacks_1", "openstacks-temporal-satisficing/domains/domain-1.pddl",
-               "openstacks-temporal-satisficing/instances/instance-1.pddl", 150.041 * 1.25}),
+               "openstacks-temporal-satisficing/instances/instance-1.pddl", 150.041 * 1.25},
+        // Required concurrency (open a door only while its knob is turned); unsolved in 60 s
+        // until start snaps needed their over-all condition in the relaxation. OPTIC x 1.3 (we
+        // find 51.051).
+        Golden{"turn_and_open_2", "turn-and-open-temporal-satisficing/domain.pddl",
+               "turn-and-open-temporal-satisficing/instances/instance-2.pddl", 41.039 * 1.3}),
     [](const ::testing::TestParamInfo<Golden>& param) { return std::string(param.param.label); });
 
 TEST(TemporalSearch, UnsolvableAndSyntaxError) {
