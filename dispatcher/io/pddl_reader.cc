@@ -59,24 +59,30 @@ std::string schema_name(const YamlField& value, const std::string& key,
   return name;
 }
 
-void read_planner(const YamlField& field, PlanningScenario& out) {
-  field.expect_keys({"search", "time_limit", "memory_limit", "threads"});
+// search, time_limit, memory_limit: of the `pddl.planner` section, or of one task's `planner`
+// (its own budget; what it does not give stays the section's).
+void read_planner_options(const YamlField& field, planner::PlannerOptions& out) {
   if (auto search = field.find("search")) {
-    out.planner.config = search->text();
-    if (!planner::is_config(out.planner.config)) {
-      search->fail(fmt::format("unknown search configuration '{}' (known: {})", out.planner.config,
+    out.config = search->text();
+    if (!planner::is_config(out.config)) {
+      search->fail(fmt::format("unknown search configuration '{}' (known: {})", out.config,
                                fmt::join(planner::config_names(), ", ")));
     }
   }
   if (auto limit = field.find("time_limit")) {
-    out.planner.time_limit_s = limit->number();
-    if (out.planner.time_limit_s < 0) limit->fail("time_limit must be >= 0 seconds (0: none)");
+    out.time_limit_s = limit->number();
+    if (out.time_limit_s < 0) limit->fail("time_limit must be >= 0 seconds (0: none)");
   }
   if (auto memory = field.find("memory_limit")) {
     const auto mb = memory->integer();
     if (mb < 0) memory->fail("memory_limit must be >= 0 MB (0: none)");
-    out.planner.memory_limit_mb = static_cast<std::size_t>(mb);
+    out.memory_limit_mb = static_cast<std::size_t>(mb);
   }
+}
+
+void read_planner(const YamlField& field, PlanningScenario& out) {
+  field.expect_keys({"search", "time_limit", "memory_limit", "threads"});
+  read_planner_options(field, out.planner);
   if (auto threads = field.find("threads")) {
     const auto n = threads->integer();
     if (n < 0 || n > 256) threads->fail(fmt::format("threads must be in 0..256, got {}", n));
@@ -348,6 +354,10 @@ TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
     } catch (const planner::SyntaxError& e) {
       fields.goal->fail("not a PDDL goal over the `pddl` section's objects: " + e.message());
     }
+  }
+  if (fields.planner) {
+    fields.planner->expect_keys({"search", "time_limit", "memory_limit"});
+    read_planner_options(*fields.planner, request.planner);
   }
   if (fields.durations) {
     for (const auto& [key, value] : fields.durations->entries()) {

@@ -33,6 +33,7 @@ struct PddlTaskFields {
   std::optional<YamlField> problem;    // a problem file
   std::optional<YamlField> goal;       // a goal over the `pddl` section's world
   std::optional<YamlField> durations;  // schema -> minutes, for this task
+  std::optional<YamlField> planner;    // this task's budget: search, time_limit, memory_limit
   bool present() const { return problem || goal; }
 };
 

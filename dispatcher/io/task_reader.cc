@@ -49,7 +49,7 @@ Action read_action(const YamlField& field, const PlaceBook& places) {
 Task read_task(const YamlField& field, const PlaceBook& places, double start_clock,
                PddlTaskFields* pddl) {
   field.expect_keys({"id", "description", "release", "deadline", "priority", "price_base",
-                     "actions", "problem", "goal", "durations"});
+                     "actions", "problem", "goal", "durations", "planner"});
   Task task;
   const YamlField id = field.require("id");
   task.id = id.text();
@@ -70,18 +70,23 @@ Task read_task(const YamlField& field, const PlaceBook& places, double start_clo
       price->fail(fmt::format("price_base must be > 0, got {}", task.price_base));
   }
 
-  PddlTaskFields given{field.find("problem"), field.find("goal"), field.find("durations")};
+  PddlTaskFields given{field.find("problem"), field.find("goal"), field.find("durations"),
+                       field.find("planner")};
   if (given.problem && given.goal) given.goal->fail("give either `problem` or `goal`, not both");
-  if (given.present() || given.durations) {
-    const YamlField& first = given.problem ? *given.problem
-                             : given.goal  ? *given.goal
-                                           : *given.durations;
+  if (given.present() || given.durations || given.planner) {
+    const YamlField& first = given.problem     ? *given.problem
+                             : given.goal      ? *given.goal
+                             : given.durations ? *given.durations
+                                               : *given.planner;
     if (pddl == nullptr) {
       first.fail(
           "a task given as PDDL needs the top-level `pddl` section (its domain), and "
           "`fleetplan run`");
     }
-    if (!given.present()) first.fail("`durations` belongs to a task given by `problem` or `goal`");
+    if (!given.present()) {
+      first.fail(fmt::format("`{}` belongs to a task given by `problem` or `goal`",
+                             given.durations ? "durations" : "planner"));
+    }
     if (auto actions = field.find("actions")) {
       actions->fail("a task has either `actions` or a PDDL `problem`/`goal`, not both");
     }

@@ -111,6 +111,27 @@ TEST(PlanningScenarioTest, PositionedErrors) {
       std::string::npos);
 }
 
+TEST(PlanningScenarioTest, TaskPlannerBudgetErrors) {
+  EXPECT_NE(error_at(scenario(kPddl,
+                              "  - {id: 1, goal: '(visited nav-2)',\n"
+                              "     planner: {time_limit: -1}}\n"),
+                     11)
+                .find("time_limit must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_at(scenario(kPddl,
+                              "  - {id: 1, goal: '(visited nav-2)',\n"
+                              "     planner: {threads: 2}}\n"),
+                     11)
+                .find("threads"),
+            std::string::npos);
+  EXPECT_NE(error_at(scenario(kPddl,
+                              "  - {id: 1, planner: {search: lama-first},\n"
+                              "     actions: [{name: a, capability: move, location: [0, 0]}]}\n"),
+                     10)
+                .find("`planner` belongs to a task given by `problem` or `goal`"),
+            std::string::npos);
+}
+
 TEST(PlanningScenarioTest, PlainReaderRefusesPddl) {
   try {
     read_scenario(scenario(kPddl, "  - {id: 1, goal: '(visited nav-2)'}\n"), kFile);

@@ -193,6 +193,57 @@ TEST(ReleasePlannerTest, PlansEachTaskOnceForEveryRun) {
   EXPECT_TRUE(dispatched.tasks[1].graph.actions.empty());
 }
 
+// Each task may bring its own planner budget (`planner:` in the task, over the section's): a
+// task over its budget is reported with the limit, the others are planned and done. The blind
+// search generates well over the 32 states between two limit checks.
+TEST(ReleasePlannerTest, ATaskOverItsOwnBudgetIsReportedAndTheRunGoesOn) {
+  // Visit six places: blind search goes through the 64 subsets of visited places.
+  const std::string six =
+      "goal: '(and (visited a) (visited b) (visited c) (visited d) "
+      "(visited e) (visited f))'";
+  const std::string text =
+      "pddl:\n  domain: ../../domains/service/domain.pddl\n"
+      "  actions: {goto: {capability: move, duration: 2}, carry: {capability: move}}\n"
+      "  objects: 'crate - item a b c d e f - location'\n"
+      "  planner: {search: astar-blind, time_limit: 60}\n"
+      "locations: {a: [1, 0], b: [2, 0], c: [3, 0], d: [4, 0], e: [5, 0], f: [6, 0]}\n"
+      "robots:\n  - {name: bot, type: mobile, capabilities: {move: 1}, position: [0, 0]}\n"
+      "tasks:\n"
+      "  - {id: go, release: 0, " +
+      six +
+      "}\n"
+      "  - {id: no-memory, release: 1, " +
+      six +
+      ", planner: {memory_limit: 1}}\n"
+      "  - {id: no-time, release: 2, " +
+      six +
+      ", planner: {time_limit: 0.000001}}\n"
+      "  - {id: later, release: 4, goal: '(visited b)', planner: {search: lama-first}}\n";
+  const PlanningScenario input = read_planning_scenario(text, kFile);
+  ASSERT_EQ(input.requests.size(), 4u);
+  EXPECT_EQ(input.requests[1].planner.memory_limit_mb, 1u);
+  EXPECT_EQ(input.requests[1].planner.config, "astar-blind");  // the section's, not overridden
+  EXPECT_DOUBLE_EQ(input.requests[1].planner.time_limit_s, 60);
+  EXPECT_EQ(input.requests[3].planner.config, "lama-first");
+  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency});
+  SimulationOptions options;
+  options.task_source = planner.source();
+  const SimulationResult run = simulate(input.scenario, options);
+  const std::vector<PlannedTask> planned = planner.results();
+  ASSERT_EQ(planned.size(), 4u);
+  EXPECT_TRUE(planned[0].ok);
+  EXPECT_EQ(planned[1].failure, PlanFailure::kLimit) << planned[1].error;
+  EXPECT_NE(planned[1].error.find("memory limit"), std::string::npos) << planned[1].error;
+  EXPECT_EQ(planned[2].failure, PlanFailure::kLimit) << planned[2].error;
+  EXPECT_NE(planned[2].error.find("time limit"), std::string::npos) << planned[2].error;
+  EXPECT_TRUE(planned[3].ok);
+  EXPECT_EQ(run.metrics.tasks_total, 4);
+  EXPECT_EQ(run.metrics.tasks_done, 2);
+  EXPECT_EQ(run.tasks[1].reason.rfind("not planned: limit reached", 0), 0u) << run.tasks[1].reason;
+  EXPECT_EQ(run.tasks[2].reason.rfind("not planned: limit reached", 0), 0u) << run.tasks[2].reason;
+  EXPECT_TRUE(check_invariants(planner.planned_scenario(input.scenario), run).empty());
+}
+
 TEST(ReleasePlannerTest, MeasuredLatencyOffersAfterThePlanningTime) {
   // A large scale makes the measured wall time (about a millisecond) minutes of simulated time.
   const PlanningScenario input = read_planning_scenario(
