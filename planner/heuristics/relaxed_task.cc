@@ -151,18 +151,47 @@ std::vector<PropId> RelaxedTask::initial_props() const {
 RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type)
     : task_(&task), num_facts_(task.num_facts()), num_props_(task.num_facts()) {
   build_negated_axioms(task);
+  // Negative conditions on basic facts: as Fast Downward's translator (a binary variable whose
+  // other value is "not f"), "not f" is a proposition of its own, true where f is false and added
+  // by every operator that deletes f. Dropping them instead makes, e.g., tidybot's unpark
+  // invisible to the relaxation (base moves need "not parked"). Kept with the derived ones:
+  // state_props() treats both alike.
+  const auto note_negative = [&](const Condition& c) {
+    for (FactId f : c.neg) {
+      if (task.facts[f].is_derived || negation_[f] >= 0) continue;
+      negation_[f] = num_props_++;
+      negated_derived_.emplace_back(f, negation_[f]);
+    }
+  };
+  for (const GroundOperator& op : task.operators) {
+    note_negative(op.precondition);
+    for (const GroundEffect& e : op.effects) note_negative(e.condition);
+  }
+  for (const GroundAxiom& ax : task.axioms) note_negative(ax.body);
+  note_negative(task.goal);
   for (OperatorId o = 0; o < task.num_operators(); ++o) {
     const GroundOperator& op = task.operators[o];
     const int cost = adjusted_cost(task, op, cost_type);
     std::vector<PropId> adds;
     bool has_conditional = false;
     std::vector<std::vector<PropId>> conditions(op.effects.size());
+    std::vector<PropId> targets(op.effects.size(), -1);
     for (std::size_t k = 0; k < op.effects.size(); ++k) {
       const GroundEffect& e = op.effects[k];
-      if (!e.is_add) continue;
+      if (e.is_add) {
+        targets[k] = e.fact;
+      } else if (!task.facts[e.fact].is_derived && negation_[e.fact] >= 0) {
+        // A delete adds "not f", unless an unconditional add of f wins over it.
+        const bool re_added =
+            std::any_of(op.effects.begin(), op.effects.end(), [&](const GroundEffect& a) {
+              return a.is_add && a.fact == e.fact && a.condition.empty();
+            });
+        if (!re_added) targets[k] = negation_[e.fact];
+      }
+      if (targets[k] < 0) continue;
       conditions[k] = relaxed_condition(e.condition);
       if (conditions[k].empty()) {
-        adds.push_back(e.fact);  // a condition of negative basic literals only is relaxed away
+        adds.push_back(targets[k]);  // a condition of negative basic literals only is relaxed away
       } else {
         has_conditional = true;
       }
@@ -177,10 +206,10 @@ RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type)
     add_op(relaxed_condition(op.precondition), std::move(adds), cost, o, false);
     if (!has_conditional) continue;
     for (std::size_t k = 0; k < op.effects.size(); ++k) {
-      if (!op.effects[k].is_add || conditions[k].empty()) continue;
+      if (targets[k] < 0 || conditions[k].empty()) continue;
       std::vector<PropId> pre = std::move(conditions[k]);
       pre.push_back(fired);
-      add_op(std::move(pre), {op.effects[k].fact}, 0, o, true);
+      add_op(std::move(pre), {targets[k]}, 0, o, true);
     }
   }
   for (const GroundAxiom& ax : task.axioms) {

@@ -8,7 +8,9 @@
 //   the operator once for all its effects keeps h^max and LM-cut admissible (a real application
 //   fires all its conditional effects for one cost), unlike one full-cost copy per effect.
 // - Axioms are relaxed operators of cost 0 (operator id -1).
-// - Deletes and negative conditions on basic facts are dropped: the relaxation only gains facts.
+// - Deletes are dropped: the relaxation only gains facts. A negative condition "not f" on a basic
+//   fact gets its own proposition (as Fast Downward's binary SAS+ variables): true where f is
+//   false, added by every operator that deletes f (unless it also adds f unconditionally).
 // - A negative condition on a derived fact d (how the grounder compiles universal conditions:
 //   forall x P(x) becomes "not d" with d <- not P(x)) would make the relaxation blind if dropped.
 //   As Fast Downward's translator does, "not d" gets its own proposition, true in a state where

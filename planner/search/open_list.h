@@ -34,10 +34,11 @@ class AlternationOpenList {
   // `use_preferred`.
   AlternationOpenList(int num_heuristics, bool use_preferred, int boost)
       : num_heuristics_(num_heuristics), boost_(boost) {
-    for (int i = 0; i < num_heuristics; ++i) sublists_.push_back({i, false, {}, 0, 0, nullptr, {}});
-    if (use_preferred) {
-      for (int i = 0; i < num_heuristics; ++i)
-        sublists_.push_back({i, true, {}, 0, 0, nullptr, {}});
+    // Interleaved as Fast Downward's lazy_greedy builds them (h0, h0 preferred, h1, ...): pop()
+    // breaks priority ties by position.
+    for (int i = 0; i < num_heuristics; ++i) {
+      sublists_.push_back({i, false, {}, 0, 0, nullptr, {}});
+      if (use_preferred) sublists_.push_back({i, true, {}, 0, 0, nullptr, {}});
     }
   }
 

@@ -77,6 +77,14 @@ bool lama_first_trie(const GroundTask& task, int i, Phase& p) {
   return true;
 }
 
+// lama-first with successors in operator-name order (see SearchOptions::name_order_successors).
+bool lama_first_name(const GroundTask& task, int i, Phase& p) {
+  if (i > 0) return false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
+  p.options.name_order_successors = true;
+  return true;
+}
+
 // LAMA as published (2008/2011): the landmark heuristic marks preferred operators too.
 bool lama_first_lmpref(const GroundTask& task, int i, Phase& p) {
   if (i > 0) return false;
@@ -177,6 +185,7 @@ constexpr ConfigInfo kConfigs[] = {
      lama_first_unordered},
     {"lama-first-trie", "lama-first, successors in successor-generator (trie) order", false,
      lama_first_trie},
+    {"lama-first-name", "lama-first, successors in operator-name order", false, lama_first_name},
     {"lama-first-mutex", "lama-first with reasonable orderings from mutex groups (as FD's HPS)",
      false, lama_first_mutex},
     {"lama-first-rhw", "lama-first with RHW landmarks (disjunctive ones too)", false,

@@ -51,6 +51,10 @@ struct SearchOptions {
   // this order lama-first solves p05 in 197 expansions instead of timing out. On by default;
   // config lama-first-trie turns it off for comparison.
   bool operator_order_successors = true;
+  // With operator_order_successors: by operator name instead of id (Fast Downward's translator
+  // sorts operators by name). Measured: tidybot and parcprinter gain, childsnack loses (its
+  // plain make_sandwich sorts before make_sandwich_no_gluten). Config lama-first-name.
+  bool name_order_successors = false;
   // Open list key: greedy orders by h alone; otherwise by g + weight * h, ties by h.
   bool greedy = true;
   int weight = 1;

@@ -117,18 +117,28 @@ TEST(RelaxationHeuristics, AxiomsCostNothing) {
 }
 
 // Negative preconditions are relaxed away: h^FF = 1 although the real plan needs 2 steps.
-TEST(RelaxationHeuristics, NegativePreconditionsRelaxed) {
+// "not q" is a proposition of the relaxation, added by what deletes q (as FD's binary
+// variables): reach needs it, so the relaxed plan is clear, reach (2), and clear - applicable -
+// is preferred; where q is false reach alone (1) is preferred.
+TEST(RelaxationHeuristics, NegativePreconditionsAreAchievedByDeletes) {
   TaskBuilder b;
   const FactId q = b.fact("q"), g = b.fact("g");
-  b.op("reach", {}, {g}, {}, 1, {q});
-  b.op("clear", {q}, {}, {q});
+  const OperatorId reach = b.op("reach", {}, {g}, {}, 1, {q});
+  const OperatorId clear = b.op("clear", {q}, {}, {q});
   b.init({q});
   b.goal({g});
   const GroundTask task = b.build();
   FFHeuristic hff(task, CostType::kNormal);
+  AdditiveHeuristic hadd(task, CostType::kNormal);
+  MaxHeuristic hmax(task, CostType::kNormal);
   std::vector<OperatorId> preferred;
-  EXPECT_EQ(eval(hff, task, {q}, &preferred), 1);
-  EXPECT_TRUE(preferred.empty());  // "reach" is in the relaxed plan but not applicable
+  EXPECT_EQ(eval(hff, task, {q}, &preferred), 2);
+  EXPECT_EQ(preferred, (std::vector<OperatorId>{clear}));
+  EXPECT_EQ(eval(hadd, task, {q}), 2);
+  EXPECT_EQ(eval(hmax, task, {q}), 2);
+  preferred.clear();
+  EXPECT_EQ(eval(hff, task, {}, &preferred), 1);
+  EXPECT_EQ(preferred, (std::vector<OperatorId>{reach}));
 }
 
 TEST(RelaxationHeuristics, UnreachableGoalIsDeadEnd) {

@@ -123,9 +123,10 @@ TEST(RhwLandmarks, NegativePreconditionIsALandmark) {
   EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), 1);
 }
 
-// A dead end only the landmarks see: act needs (not blocked), nothing ever deletes blocked,
+// A dead end the "not f" landmarks see: act needs (not blocked), nothing ever deletes blocked,
 // and block adds it. After block, not-blocked (reached initially, lost) is needed again for
-// done and has no achiever: a dead end. h^FF drops negative preconditions and says 1.
+// done and has no achiever: a dead end. h^FF sees it too ("not blocked" is a proposition of the
+// relaxation that no operator adds); the h^1 factory, without negative landmarks, does not.
 TEST(RhwLandmarks, DeadEndWhenANeededLandmarkHasNoAchiever) {
   testing::TaskBuilder b;
   const FactId blocked = b.fact("blocked"), done = b.fact("done");
@@ -141,7 +142,8 @@ TEST(RhwLandmarks, DeadEndWhenANeededLandmarkHasNoAchiever) {
   h.notify_transition(0, 0, StateView(s1), 1);
   EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), kDeadEnd);
   FFHeuristic ff(task, CostType::kOne);
-  EXPECT_EQ(ff.compute(StateView(s1), 1, nullptr), 1);
+  EXPECT_EQ(ff.compute(StateView(s1), 1, nullptr), kDeadEnd);
+  EXPECT_EQ(ff.compute(StateView(s0), 0, nullptr), 1);
   // The h^1 factory has no "not blocked" landmark: it sees no dead end.
   LandmarkCountHeuristic h1(task, CostType::kOne);
   h1.notify_initial_state(StateView(s0), 0);
