@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
@@ -112,24 +114,23 @@ TEST(PlanningScenarioTest, PositionedErrors) {
 }
 
 TEST(PlanningScenarioTest, TaskPlannerBudgetErrors) {
-  EXPECT_NE(error_at(scenario(kPddl,
-                              "  - {id: 1, goal: '(visited nav-2)',\n"
-                              "     planner: {time_limit: -1}}\n"),
-                     11)
-                .find("time_limit must be >= 0"),
-            std::string::npos);
-  EXPECT_NE(error_at(scenario(kPddl,
-                              "  - {id: 1, goal: '(visited nav-2)',\n"
-                              "     planner: {threads: 2}}\n"),
-                     11)
-                .find("threads"),
-            std::string::npos);
-  EXPECT_NE(error_at(scenario(kPddl,
-                              "  - {id: 1, planner: {search: lama-first},\n"
-                              "     actions: [{name: a, capability: move, location: [0, 0]}]}\n"),
-                     10)
-                .find("`planner` belongs to a task given by `problem` or `goal`"),
-            std::string::npos);
+  struct Case {
+    std::string tasks;
+    int line;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"  - {id: 1, goal: '(visited nav-2)',\n     planner: {time_limit: -1}}\n", 11,
+       "time_limit must be >= 0"},
+      {"  - {id: 1, goal: '(visited nav-2)',\n     planner: {threads: 2}}\n", 11, "threads"},
+      {"  - {id: 1, planner: {search: lama-first},\n"
+       "     actions: [{name: a, capability: move, location: [0, 0]}]}\n",
+       10, "`planner` belongs to a task given by `problem` or `goal`"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_NE(error_at(scenario(kPddl, c.tasks), c.line).find(c.expected), std::string::npos)
+        << c.tasks;
+  }
 }
 
 TEST(PlanningScenarioTest, PlainReaderRefusesPddl) {

@@ -23,6 +23,23 @@ Task concurrent_pair(const std::string& id, double release) {
   return t;
 }
 
+// Runs the scenario under `policy`: the invariants hold, and the pair of task t is done, the
+// hold on `hold_robot` and the load on `load_robot`, the hold ending after the load.
+SimulationResult expect_pair_done(const Scenario& scenario, const std::string& policy,
+                                  const std::string& hold_robot, const std::string& load_robot) {
+  const SimulationResult result = run(scenario, policy);
+  const std::vector<std::string> problems = check_invariants(scenario, result);
+  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
+  const ActionOutcome& hold = outcome(result, "t", "hold");
+  const ActionOutcome& load = outcome(result, "t", "load");
+  EXPECT_TRUE(hold.done) << hold.reason;
+  EXPECT_TRUE(load.done) << load.reason;
+  EXPECT_EQ(hold.robot, hold_robot);
+  EXPECT_EQ(load.robot, load_robot);
+  EXPECT_GE(hold.end, load.end);
+  return result;
+}
+
 // "both" could do either half and values the load more; "loader" can only load and is busy with
 // a warm-up (0..3) when the pair is released. Without separation the auction gives "both" the
 // load (it waits for the hold to start), then the hold too: it would wait for ever.
@@ -37,18 +54,9 @@ Scenario one_could_do_both() {
 }
 
 TEST_P(Separated, OneRobotCouldDoBothAnotherOnlyOne) {
-  const Scenario scenario = one_could_do_both();
-  const SimulationResult result = run(scenario, GetParam());
-  const std::vector<std::string> problems = check_invariants(scenario, result);
-  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
-  const ActionOutcome& hold = outcome(result, "t", "hold");
-  const ActionOutcome& load = outcome(result, "t", "load");
-  ASSERT_TRUE(hold.done) << hold.reason;
-  ASSERT_TRUE(load.done) << load.reason;
-  EXPECT_EQ(hold.robot, "both");
-  EXPECT_EQ(load.robot, "loader");
-  EXPECT_LE(hold.start, load.start);
-  EXPECT_GE(hold.end, load.end);
+  const SimulationResult result =
+      expect_pair_done(one_could_do_both(), GetParam(), "both", "loader");
+  EXPECT_LE(outcome(result, "t", "hold").start, outcome(result, "t", "load").start);
   EXPECT_EQ(result.metrics.tasks_done, 2);
 }
 
@@ -118,16 +126,7 @@ TEST_P(Separated, FaultGivesTheHalfBackToAnotherRobot) {
   fail.time = 2;
   fail.robot = "holder";
   scenario.events = {fail};
-  const SimulationResult result = run(scenario, GetParam());
-  const std::vector<std::string> problems = check_invariants(scenario, result);
-  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
-  const ActionOutcome& hold = outcome(result, "t", "hold");
-  const ActionOutcome& load = outcome(result, "t", "load");
-  ASSERT_TRUE(hold.done) << hold.reason;
-  ASSERT_TRUE(load.done) << load.reason;
-  EXPECT_EQ(hold.robot, "spare");
-  EXPECT_EQ(load.robot, "loader");
-  EXPECT_GE(hold.end, load.end);
+  expect_pair_done(scenario, GetParam(), "spare", "loader");
 }
 
 // "both" executes the hold (0..10) and is preempted at 2 for an emergency only it can do; when
