@@ -1,6 +1,7 @@
 # dispatcher/decompose: deordering, plan -> action graph, per-task plan instances and their pool.
 add_library(fleetplan_decompose
   action_graph_builder.cc
+  lifted_types.cc
   deorder.cc
   placeholders.cc
   plan_scenario.cc

@@ -5,38 +5,11 @@
 #include <stdexcept>
 
 #include "dispatcher/decompose/deorder.h"
+#include "dispatcher/decompose/lifted_types.h"
 
 namespace fleetplan::dispatcher {
 
 namespace {
-
-// Type indices of `names` in the task; names the domain does not declare are skipped (a domain
-// without robots simply has no actors).
-std::vector<int> type_indices(const planner::LiftedTask& task,
-                              const std::vector<std::string>& names) {
-  std::vector<int> types;
-  for (const std::string& name : names) {
-    if (const int t = task.find_type(name); t >= 0) types.push_back(t);
-  }
-  return types;
-}
-
-bool is_of(const planner::LiftedTask& task, int type, const std::vector<int>& ancestors) {
-  for (int a : ancestors) {
-    if (task.is_subtype(type, a)) return true;
-  }
-  return false;
-}
-
-// A parameter is of a location type when every type of its union is.
-bool parameter_is_of(const planner::LiftedTask& task, const planner::Variable& parameter,
-                     const std::vector<int>& ancestors) {
-  if (parameter.types.empty()) return false;
-  for (int t : parameter.types) {
-    if (!is_of(task, t, ancestors)) return false;
-  }
-  return true;
-}
 
 struct Decoder {
   const planner::LiftedTask& lifted;
@@ -54,17 +27,15 @@ struct Decoder {
                         const SchemaMapping* schema) const {
     const planner::Action& action = lifted.actions.at(op.action);
     if (schema != nullptr && !schema->location_parameter.empty()) {
-      for (std::size_t p = 0; p < action.parameters.size(); ++p) {
-        if (action.parameters[p].name == schema->location_parameter) return static_cast<int>(p);
-      }
+      const int named = parameter_named(action.parameters, schema->location_parameter);
+      if (named >= 0) return named;
       fail(op, step,
            fmt::format("the mapping names location parameter '{}', but action '{}' has "
                        "no such parameter",
                        schema->location_parameter, action.name));
     }
-    for (std::size_t p = 0; p < action.parameters.size(); ++p) {
-      if (parameter_is_of(lifted, action.parameters[p], location_types)) return static_cast<int>(p);
-    }
+    const int first = first_location_parameter(lifted, action.parameters, location_types);
+    if (first >= 0) return first;
     fail(op, step,
          fmt::format("action '{}' has no parameter of a location type ({}); map its "
                      "location parameter in the scenario",

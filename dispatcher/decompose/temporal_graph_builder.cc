@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "dispatcher/decompose/lifted_types.h"
+
 namespace fleetplan::dispatcher {
 
 namespace {
@@ -81,40 +83,18 @@ bool interfere(const Happening& a, const Happening& b) {
          intersects(a.reads, b.writes);
 }
 
-bool is_of(const planner::LiftedTask& task, int type, const std::vector<int>& ancestors) {
-  return std::any_of(ancestors.begin(), ancestors.end(),
-                     [&](int a) { return task.is_subtype(type, a); });
-}
-
-std::vector<int> type_indices(const planner::LiftedTask& task,
-                              const std::vector<std::string>& names) {
-  std::vector<int> types;
-  for (const std::string& name : names) {
-    if (const int t = task.find_type(name); t >= 0) types.push_back(t);
-  }
-  return types;
-}
-
 // The step's location argument (mapping's parameter, else the first of a location type), or -1.
 int location_argument(const planner::LiftedTask& task, const Step& step,
                       const SchemaMapping* schema, const std::vector<int>& location_types) {
   const std::vector<planner::Variable>& parameters = task.actions.at(step.lifted_action).parameters;
   if (schema != nullptr && !schema->location_parameter.empty()) {
-    for (std::size_t p = 0; p < parameters.size(); ++p) {
-      if (parameters[p].name == schema->location_parameter) return static_cast<int>(p);
-    }
+    const int named = parameter_named(parameters, schema->location_parameter);
+    if (named >= 0) return named;
     throw DecomposeError({}, fmt::format("the mapping names location parameter '{}', but action "
                                          "'{}' has no such parameter",
                                          schema->location_parameter, step.schema));
   }
-  for (std::size_t p = 0; p < parameters.size(); ++p) {
-    const auto& types = parameters[p].types;
-    if (!types.empty() && std::all_of(types.begin(), types.end(),
-                                      [&](int t) { return is_of(task, t, location_types); })) {
-      return static_cast<int>(p);
-    }
-  }
-  return -1;
+  return first_location_parameter(task, parameters, location_types);
 }
 
 // The plan's steps with their ground snap operators and times.
