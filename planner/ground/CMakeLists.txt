@@ -8,6 +8,7 @@ add_library(fleetplan_ground
   invariants.cc
   join.cc
   mutex_groups.cc
+  variable_order.cc
   relaxed_exploration.cc
   relevance.cc
 )

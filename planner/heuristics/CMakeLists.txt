@@ -10,6 +10,6 @@ add_library(fleetplan_heuristics
   relaxed_task.cc
   simple_heuristics.cc
 )
-target_link_libraries(fleetplan_heuristics PUBLIC fleetplan_planner_core spdlog::spdlog
+target_link_libraries(fleetplan_heuristics PUBLIC fleetplan_planner_core fleetplan_ground spdlog::spdlog
                       PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_planner INTERFACE fleetplan_heuristics)

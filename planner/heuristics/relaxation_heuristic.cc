@@ -4,8 +4,9 @@
 
 namespace fleetplan::planner {
 
-RelaxationExploration::RelaxationExploration(const GroundTask& task, CostType cost_type)
-    : relaxed_(task, cost_type),
+RelaxationExploration::RelaxationExploration(const GroundTask& task, CostType cost_type,
+                                             RelaxedOrder order)
+    : relaxed_(task, cost_type, order),
       props_(relaxed_.num_props()),
       op_state_(relaxed_.ops().size()),
       is_goal_(relaxed_.num_props(), 0) {
@@ -102,8 +103,8 @@ int MaxHeuristic::compute(const StateView& state, int, std::vector<OperatorId>*)
   return h == kRelaxedInfinity ? kDeadEnd : h;
 }
 
-FFHeuristic::FFHeuristic(const GroundTask& task, CostType cost_type)
-    : exploration_(task, cost_type),
+FFHeuristic::FFHeuristic(const GroundTask& task, CostType cost_type, RelaxedOrder order)
+    : exploration_(task, cost_type, order),
       marked_op_(exploration_.relaxed().ops().size(), 0),
       marked_prop_(exploration_.relaxed().num_props(), 0) {}
 

@@ -22,7 +22,8 @@ inline constexpr int kRelaxedInfinity = std::numeric_limits<int>::max() / 2;
 class RelaxationExploration {
  public:
   enum class Combine { kSum, kMax };
-  RelaxationExploration(const GroundTask& task, CostType cost_type);
+  RelaxationExploration(const GroundTask& task, CostType cost_type,
+                        RelaxedOrder order = RelaxedOrder::kFastDownward);
 
   // Explores from `state`; returns the cost of the goal (combined like preconditions), or
   // kRelaxedInfinity if some goal proposition is unreachable. With `stop_at_goals` the
@@ -94,7 +95,8 @@ class MaxHeuristic : public Heuristic {
 
 class FFHeuristic : public Heuristic {
  public:
-  FFHeuristic(const GroundTask& task, CostType cost_type);
+  FFHeuristic(const GroundTask& task, CostType cost_type,
+              RelaxedOrder order = RelaxedOrder::kFastDownward);
   int compute(const StateView& state, int state_id, std::vector<OperatorId>* preferred) override;
   std::string name() const override { return "ff"; }
   bool offers_preferred() const override { return true; }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 
+#include "planner/ground/variable_order.h"
+
 namespace fleetplan::planner {
 
 namespace {
@@ -124,6 +126,11 @@ void RelaxedTask::state_props(const StateView& state, std::vector<PropId>& out) 
   for (const auto& [d, neg] : negated_derived_) {
     if (!state.test(d)) out.push_back(neg);
   }
+  // Variable order (as Fast Downward pushes a state's facts): the queue pops the last first.
+  if (!sort_state_props_) return;
+  std::sort(out.begin(), out.end(), [&](PropId a, PropId b) {
+    return prop_rank_[a] != prop_rank_[b] ? prop_rank_[a] < prop_rank_[b] : a < b;
+  });
 }
 
 std::vector<PropId> RelaxedTask::initial_props() const {
@@ -148,7 +155,7 @@ std::vector<PropId> RelaxedTask::initial_props() const {
   return props;
 }
 
-RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type)
+RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type, RelaxedOrder relaxed_order)
     : task_(&task), num_facts_(task.num_facts()), num_props_(task.num_facts()) {
   build_negated_axioms(task);
   // Negative conditions on basic facts: as Fast Downward's translator (a binary variable whose
@@ -169,7 +176,27 @@ RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type)
   }
   for (const GroundAxiom& ax : task.axioms) note_negative(ax.body);
   note_negative(task.goal);
-  for (OperatorId o = 0; o < task.num_operators(); ++o) {
+  // Fast Downward's orders, for its tie-breaking among equally cheap supporters: operators by
+  // name (its relaxed operators are in operator order), each one's effects and a state's
+  // propositions by variable (planner/ground/variable_order.h).
+  std::vector<OperatorId> by_name(task.num_operators());
+  prop_rank_.assign(num_props_, 0);
+  if (relaxed_order == RelaxedOrder::kFastDownward) {
+    const TieBreakingOrder order = fast_downward_order(task);
+    for (OperatorId o = 0; o < task.num_operators(); ++o) by_name[order.name_rank[o]] = o;
+    for (FactId f = 0; f < num_facts_; ++f) prop_rank_[f] = order.fact_rank[f];
+    for (const auto& [f, neg] : negated_derived_) prop_rank_[neg] = order.fact_rank[f];
+  } else {
+    for (OperatorId o = 0; o < task.num_operators(); ++o) by_name[o] = o;
+    for (int p = 0; p < num_props_; ++p) prop_rank_[p] = p;
+  }
+  sort_state_props_ = relaxed_order == RelaxedOrder::kFastDownward;
+  const auto by_rank = [&](PropId a, PropId b) {
+    const int ra = a < static_cast<int>(prop_rank_.size()) ? prop_rank_[a] : num_facts_ + a;
+    const int rb = b < static_cast<int>(prop_rank_.size()) ? prop_rank_[b] : num_facts_ + b;
+    return ra != rb ? ra < rb : a < b;
+  };
+  for (OperatorId o : by_name) {
     const GroundOperator& op = task.operators[o];
     const int cost = adjusted_cost(task, op, cost_type);
     std::vector<PropId> adds;
@@ -203,6 +230,7 @@ RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type)
     }
     std::sort(adds.begin(), adds.end());
     adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
+    std::sort(adds.begin(), adds.end(), by_rank);
     add_op(relaxed_condition(op.precondition), std::move(adds), cost, o, false);
     if (!has_conditional) continue;
     for (std::size_t k = 0; k < op.effects.size(); ++k) {

@@ -16,6 +16,11 @@
 //   As Fast Downward's translator does, "not d" gets its own proposition, true in a state where
 //   d is false and derived by the negated axioms of d (the DNF of the conjunction of its negated
 //   bodies; given up, i.e. relaxed to true, when the DNF grows too large).
+// - Orders follow Fast Downward's (planner/ground/variable_order.h): relaxed operators by operator
+//   name, each one's effects and a state's propositions by variable. Explorations break ties
+//   among equally cheap supporters by the order they meet them, and h^FF's relaxed plan - hence
+//   its value and preferred operators - follows the supporters: with the same orders, lama-first
+//   expands what Fast Downward's does (transport p19: 32,492 vs 32,491).
 #pragma once
 
 #include <vector>
@@ -37,9 +42,15 @@ struct RelaxedOperator {
 };
 static_assert(sizeof(RelaxedOperator) == 28, "keep relaxed operators small");
 
+// The order of relaxed operators and state propositions, which decides ties between equally
+// cheap supporters: Fast Downward's (the default), or the task's own (operator id, fact id; the
+// temporal planner's, whose search was tuned with it).
+enum class RelaxedOrder { kFastDownward, kTask };
+
 class RelaxedTask {
  public:
-  RelaxedTask(const GroundTask& task, CostType cost_type);
+  RelaxedTask(const GroundTask& task, CostType cost_type,
+              RelaxedOrder order = RelaxedOrder::kFastDownward);
 
   int num_props() const { return num_props_; }
   int num_facts() const { return num_facts_; }
@@ -93,6 +104,8 @@ class RelaxedTask {
   std::vector<std::pair<FactId, PropId>> negated_derived_;  // (d, "not d")
   std::vector<std::vector<PropId>> negated_bodies_;         // per "not d": DNF, built first
   std::vector<PropId> negated_heads_;
+  std::vector<int> prop_rank_;  // per proposition: its variable's rank (fact props and "not f")
+  bool sort_state_props_ = false;
 };
 
 }  // namespace fleetplan::planner

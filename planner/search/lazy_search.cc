@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/errors.h"
+#include "planner/ground/variable_order.h"
 #include "planner/search/open_list.h"
 #include "planner/search/search_control.h"
 
@@ -18,15 +19,12 @@ LazySearch::LazySearch(const GroundTask& task, SearchOptions options)
     real_cost_.push_back(op.cost);
     search_cost_.push_back(adjusted_cost(task, op, options_.cost_type));
   }
-  // Fast Downward's translator sorts the operators by name: successors are inserted in that
-  // order, which decides ties (FIFO) among the successors of one state.
-  std::vector<OperatorId> by_name(task.num_operators());
-  for (OperatorId o = 0; o < task.num_operators(); ++o) by_name[o] = o;
-  std::stable_sort(by_name.begin(), by_name.end(), [&](OperatorId a, OperatorId b) {
-    return task.operators[a].name < task.operators[b].name;
-  });
-  name_rank_.resize(task.num_operators());
-  for (int i = 0; i < task.num_operators(); ++i) name_rank_[by_name[i]] = i;
+  using Order = SearchOptions::SuccessorOrder;
+  if (options_.successor_order == Order::kName || options_.successor_order == Order::kFastDownward) {
+    TieBreakingOrder order = fast_downward_order(task);
+    successor_rank_ = options_.successor_order == Order::kName ? std::move(order.name_rank)
+                                                              : std::move(order.operator_rank);
+  }
 }
 
 SearchResult LazySearch::search() {
@@ -64,10 +62,11 @@ SearchResult LazySearch::search() {
     current_h = heuristics_.values();
     applicable.clear();
     model_.applicable_operators(state, applicable);
-    if (options_.operator_order_successors && options_.name_order_successors) {
-      std::sort(applicable.begin(), applicable.end(),
-                [&](OperatorId a, OperatorId b) { return name_rank_[a] < name_rank_[b]; });
-    } else if (options_.operator_order_successors) {
+    if (!successor_rank_.empty()) {
+      std::sort(applicable.begin(), applicable.end(), [&](OperatorId a, OperatorId b) {
+        return successor_rank_[a] < successor_rank_[b];
+      });
+    } else if (options_.successor_order == SearchOptions::SuccessorOrder::kOperatorId) {
       std::sort(applicable.begin(), applicable.end());
     }
     const long long g = space_[current].g, real_g = space_[current].real_g;

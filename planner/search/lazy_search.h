@@ -36,7 +36,8 @@ class LazySearch : public SearchAlgorithm {
   // Per operator: its real cost and its cost under options_.cost_type, in flat arrays (a
   // GroundOperator is large: reading its cost for every applicable operator misses the cache).
   std::vector<int> real_cost_, search_cost_;
-  std::vector<int> name_rank_;  // operator -> position in name order (Fast Downward's order)
+  // operator -> position in the successor order, when it is not by id or trie
+  std::vector<int> successor_rank_;
 };
 
 }  // namespace fleetplan::planner

@@ -35,22 +35,35 @@ struct Phase {
   }
 };
 
+// How a LAMA phase differs from Fast Downward's lama-first (the defaults are its choices:
+// RHW landmarks with reasonable orderings from mutex groups, no preferred operators from the
+// landmarks, its successor order).
+struct LamaVariant {
+  bool landmark_preferred = false;
+  LandmarkFactory factory = LandmarkFactory::kRhw;
+  bool mutex_orderings = true;
+  bool reasonable_orderings = true;
+  SearchOptions::SuccessorOrder successor_order = SearchOptions::SuccessorOrder::kFastDownward;
+};
+
 // LAMA's pair of heuristics: h^FF (preferred operators) and landmark count.
 Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType search_costs,
-                 bool greedy, int weight, bool landmark_preferred = false,
-                 LandmarkFactory factory = LandmarkFactory::kH1, bool mutex_orderings = false) {
+                 bool greedy, int weight, const LamaVariant& variant = {}) {
   Phase p;
   p.lazy = true;
   p.add(std::make_unique<FFHeuristic>(task, heuristic_costs), true);
   LandmarkGraphOptions graph;
   graph.cost_type = heuristic_costs;
-  graph.factory = factory;
-  graph.mutex_orderings = mutex_orderings;
-  p.add(std::make_unique<LandmarkCountHeuristic>(task, graph, landmark_preferred), true);
+  graph.factory = variant.factory;
+  graph.mutex_orderings = variant.mutex_orderings;
+  p.add(std::make_unique<LandmarkCountHeuristic>(task, graph, variant.landmark_preferred,
+                                                 variant.reasonable_orderings),
+        true);
   p.options.cost_type = search_costs;
   p.options.greedy = greedy;
   p.options.weight = weight;
   p.options.reopen_closed = !greedy;
+  p.options.successor_order = variant.successor_order;
   return p;
 }
 
@@ -68,56 +81,28 @@ bool lama_first(const GroundTask& task, int i, Phase& p) {
   return true;
 }
 
-// lama-first with successors in the successor generator's order (for comparison), see
-// SearchOptions::operator_order_successors.
-bool lama_first_trie(const GroundTask& task, int i, Phase& p) {
+// lama-first with one difference from Fast Downward's, for comparison.
+template <LamaVariant (*kVariant)()>
+bool lama_first_variant(const GroundTask& task, int i, Phase& p) {
   if (i > 0) return false;
-  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
-  p.options.operator_order_successors = false;
+  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1, kVariant());
   return true;
 }
 
-// lama-first with successors in operator-name order (see SearchOptions::name_order_successors).
-bool lama_first_name(const GroundTask& task, int i, Phase& p) {
-  if (i > 0) return false;
-  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
-  p.options.name_order_successors = true;
-  return true;
-}
-
+using Order = SearchOptions::SuccessorOrder;
+LamaVariant successors_by_id() { return {.successor_order = Order::kOperatorId}; }
+LamaVariant successors_by_trie() { return {.successor_order = Order::kTrie}; }
+LamaVariant successors_by_name() { return {.successor_order = Order::kName}; }
 // LAMA as published (2008/2011): the landmark heuristic marks preferred operators too.
-bool lama_first_lmpref(const GroundTask& task, int i, Phase& p) {
-  if (i > 0) return false;
-  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1, true);
-  return true;
-}
-
-// Without the reasonable orderings of the goals (for comparison).
-bool lama_first_unordered(const GroundTask& task, int i, Phase& p) {
-  if (i > 0) return false;
-  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
-  p.owned[1] = std::make_unique<LandmarkCountHeuristic>(task, CostType::kOne, false, false);
-  p.options.heuristics[1] = p.options.preferred[1] = p.owned[1].get();
-  return true;
-}
-
-// Reasonable orderings from every landmark, with the grounder's mutex groups (for comparison).
-bool lama_first_mutex(const GroundTask& task, int i, Phase& p) {
-  if (i > 0) return false;
-  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
-  p.owned[1] = std::make_unique<LandmarkCountHeuristic>(task, CostType::kOne, false, true, true);
-  p.options.heuristics[1] = p.options.preferred[1] = p.owned[1].get();
-  return true;
-}
-
-// With RHW landmarks (disjunctive and "not f" ones included) instead of the h^1 ones;
-// kMutex: reasonable orderings from every landmark, with the mutex groups.
-template <bool kMutex>
-bool lama_first_rhw(const GroundTask& task, int i, Phase& p) {
-  if (i > 0) return false;
-  p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1, false, LandmarkFactory::kRhw,
-                 kMutex);
-  return true;
+LamaVariant landmark_preferred() { return {.landmark_preferred = true}; }
+LamaVariant unordered_landmarks() { return {.reasonable_orderings = false}; }
+LamaVariant no_mutex_orderings() { return {.mutex_orderings = false}; }
+// The h^1 landmarks (no disjunctive ones) with reasonable orderings of the goals only, and
+// successors by operator id: lama-first's choices up to 14 Dec 2026 (the relaxation's order
+// aside).
+LamaVariant h1_landmarks() {
+  return {.factory = LandmarkFactory::kH1, .mutex_orderings = false,
+          .successor_order = Order::kOperatorId};
 }
 
 bool lama(const GroundTask& task, int i, Phase& p) {
@@ -177,21 +162,23 @@ bool wastar_ff(const GroundTask& task, int i, Phase& p) {
 }
 
 constexpr ConfigInfo kConfigs[] = {
-    {"lama-first", "lazy GBFS, h^FF + landmark count, preferred operators, unit costs (default)",
+    {"lama-first",
+     "lazy GBFS, h^FF + landmark count (RHW), preferred operators, unit costs (default)",
      false, lama_first},
     {"lama-first-lmpref", "lama-first with preferred operators from landmark count as well", false,
-     lama_first_lmpref},
-    {"lama-first-unordered", "lama-first without reasonable orderings of the goals", false,
-     lama_first_unordered},
+     lama_first_variant<landmark_preferred>},
+    {"lama-first-unordered", "lama-first without reasonable orderings", false,
+     lama_first_variant<unordered_landmarks>},
+    {"lama-first-nomutex", "lama-first with reasonable orderings of the goals only (no mutexes)",
+     false, lama_first_variant<no_mutex_orderings>},
+    {"lama-first-id", "lama-first, successors in operator id order", false,
+     lama_first_variant<successors_by_id>},
     {"lama-first-trie", "lama-first, successors in successor-generator (trie) order", false,
-     lama_first_trie},
-    {"lama-first-name", "lama-first, successors in operator-name order", false, lama_first_name},
-    {"lama-first-mutex", "lama-first with reasonable orderings from mutex groups (as FD's HPS)",
-     false, lama_first_mutex},
-    {"lama-first-rhw", "lama-first with RHW landmarks (disjunctive ones too)", false,
-     lama_first_rhw<false>},
-    {"lama-first-rhw-mutex", "lama-first-rhw with reasonable orderings from mutex groups", false,
-     lama_first_rhw<true>},
+     lama_first_variant<successors_by_trie>},
+    {"lama-first-name", "lama-first, successors in operator-name order", false,
+     lama_first_variant<successors_by_name>},
+    {"lama-first-h1", "lama-first with h^1 landmarks, goal orderings only, successors by id",
+     false, lama_first_variant<h1_landmarks>},
     {"lama",
      "anytime LAMA: lama-first, then lazy weighted A* w=5,3,2,1, better plans until the "
      "time limit",
@@ -227,7 +214,7 @@ std::vector<std::string> config_names() {
 std::string config_help() {
   std::string out;
   for (const ConfigInfo& c : kConfigs) {
-    out += fmt::format("  {:<15} {}\n", c.name, c.help);
+    out += fmt::format("  {:<21} {}\n", c.name, c.help);
   }
   return out;
 }
@@ -246,7 +233,8 @@ PlannerResult run_planner(const GroundTask& task, const PlannerOptions& options)
   limits.progress_interval_s = options.progress_interval_s;
 
   {
-    RelaxationExploration exploration(task, CostType::kOne);
+    // Reachability only: no ties to break, so no need for Fast Downward's orders.
+    RelaxationExploration exploration(task, CostType::kOne, RelaxedOrder::kTask);
     StateModel model(task);
     const std::vector<StateWord> init = model.initial_state();
     if (!exploration.goal_reachable(StateView(init))) {

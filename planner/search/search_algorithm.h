@@ -43,18 +43,20 @@ struct SearchOptions {
   int bound = std::numeric_limits<int>::max();
   int boost = 1000;  // priority bonus of the preferred open lists on progress (LAMA)
   bool reopen_closed = false;
-  // Lazy search: insert a state's successors in ascending operator id order (the grounder's
-  // schema order, as Fast Downward's) rather than the successor generator's trie order. Ties
-  // are broken first-in first-out, so this decides which equally good successor is tried
-  // first. In childsnack (IPC 2014) the trie order tries the plain make/serve actions before
-  // the gluten-free ones and wastes gluten-free ingredients, dead ends h^FF cannot see: with
-  // this order lama-first solves p05 in 197 expansions instead of timing out. On by default;
-  // config lama-first-trie turns it off for comparison.
-  bool operator_order_successors = true;
-  // With operator_order_successors: by operator name instead of id (Fast Downward's translator
-  // sorts operators by name). Measured: tidybot and parcprinter gain, childsnack loses (its
-  // plain make_sandwich sorts before make_sandwich_no_gluten). Config lama-first-name.
-  bool name_order_successors = false;
+  // Lazy search: the order in which a state's successors are inserted. Ties are broken
+  // first-in first-out, so this decides which equally good successor is tried first.
+  // - kFastDownward (default): Fast Downward's successor generator order, precondition
+  //   variables in its causal-graph order, then names (planner/ground/variable_order.h). With
+  //   it (and the relaxation in the same orders) lama-first expands what Fast Downward's does.
+  // - kOperatorId: ascending operator id, the grounder's schema order (config lama-first-id).
+  // - kTrie: as our successor generator returns them (config lama-first-trie).
+  // - kName: operator names (config lama-first-name).
+  // Measured: in childsnack (IPC 2014) the trie order tries the plain make/serve actions before
+  // the gluten-free ones and wastes gluten-free ingredients, dead ends h^FF cannot see; name order
+  // sorts make_sandwich before make_sandwich_no_gluten and times out on p05 as well; id order and
+  // Fast Downward's solve it. Parcprinter p26/p30 and pegsol p30 need Fast Downward's.
+  enum class SuccessorOrder { kFastDownward, kOperatorId, kTrie, kName };
+  SuccessorOrder successor_order = SuccessorOrder::kFastDownward;
   // Open list key: greedy orders by h alone; otherwise by g + weight * h, ties by h.
   bool greedy = true;
   int weight = 1;

@@ -21,7 +21,10 @@ auction:
 
 pddl:
   domain: ../../domains/service/domain.pddl
-  planner: {search: lama-first, time_limit: 30}
+  # Successors in declaration order: of two equally good plans the one with the robot listed
+  # first (mobile_1 before humanoid_1) wins, as the paper assigns goto and inspect to the
+  # TurtleBots. lama-first breaks such ties by name, as Fast Downward does (humanoid_1 first).
+  planner: {search: lama-first-id, time_limit: 30}
   actions:
     pick: {capability: pick, duration: 5}
     carry: {capability: move, duration: 4}

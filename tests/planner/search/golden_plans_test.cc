@@ -21,6 +21,7 @@ struct Golden {
   std::string domain, problem;
   long long optimal_cost = -1;  // -1: unknown
   bool blind = false;
+  long long fd_expanded = -1;  // Fast Downward lama-first's expansions; -1: not comparable
 };
 
 void PrintTo(const Golden& g, std::ostream* os) { *os << g.domain << "/" << g.problem; }
@@ -34,10 +35,11 @@ std::vector<Golden> read_golden() {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
     Golden g;
-    std::string cost, blind;
-    fields >> g.domain >> g.problem >> cost >> blind;
+    std::string cost, blind, expanded;
+    fields >> g.domain >> g.problem >> cost >> blind >> expanded;
     g.optimal_cost = cost == "-" ? -1 : std::stoll(cost);
     g.blind = blind == "yes";
+    g.fd_expanded = expanded.empty() || expanded == "-" ? -1 : std::stoll(expanded);
     out.push_back(g);
   }
   return out;
@@ -92,6 +94,18 @@ TEST_P(GoldenPlans, OptimalConfigsFindTheOptimalCost) {
   if (GetParam().blind) {
     EXPECT_EQ(plan_and_validate("astar-blind"), lmcut);
   }
+}
+
+// lama-first breaks ties in Fast Downward's orders (planner/ground/variable_order.h), so on these
+// instances it expands exactly the states Fast Downward's lama-first does: a drift in the
+// successor or exploration order shows here first.
+TEST_P(GoldenPlans, LamaFirstExpandsWhatFastDownwardExpands) {
+  if (GetParam().fd_expanded < 0) GTEST_SKIP() << "not comparable with Fast Downward's count";
+  PlannerOptions options;
+  options.config = "lama-first";
+  const PlannerResult r = run_planner(task_, options);
+  // We count the goal state's expansion, Fast Downward stops before it.
+  EXPECT_EQ(r.statistics.expanded, GetParam().fd_expanded + 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Instances, GoldenPlans, ::testing::ValuesIn(read_golden()),
