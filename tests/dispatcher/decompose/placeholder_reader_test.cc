@@ -6,6 +6,7 @@
 #include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
+#include "scenario_error_at.h"
 
 namespace fleetplan::dispatcher {
 namespace {
@@ -31,18 +32,9 @@ const std::string kFleet =
     "  - {name: arm, type: manipulator, capabilities: {pick: 1}, position: [5, 9], speed: 0}\n"
     "  - {name: plain, capabilities: {move: 1}, position: [2, 0]}\n";
 
+// The error's message, expecting a ScenarioError at `line`.
 std::string error_at(const std::string& text, int line) {
-  try {
-    read_planning_scenario(text, kFile);
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.where().line, line) << e.what();
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a ScenarioError: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no error";
-  return "";
+  return testing::scenario_error_at(text, kFile, line);
 }
 
 TEST(PlaceholderReaderTest, OnePerDomainRobotTypeOfTheFleet) {

@@ -9,6 +9,7 @@
 
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
+#include "scenario_error_at.h"
 #include "dispatcher/io/scenario_reader.h"
 
 namespace fleetplan::dispatcher {
@@ -34,17 +35,7 @@ const std::string kPddl =
 
 // The error's message, expecting a ScenarioError at `line`.
 std::string error_at(const std::string& text, int line) {
-  try {
-    read_planning_scenario(text, kFile);
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.where().line, line) << e.what();
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a ScenarioError: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no error";
-  return "";
+  return testing::scenario_error_at(text, kFile, line);
 }
 
 TEST(PlanningScenarioTest, ReadsRequestsAndMapping) {
