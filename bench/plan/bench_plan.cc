@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "bench/common/bench_util.h"
+#include "bench/common/command_line.h"
 #include "bench/plan/results.h"
 
 namespace fs = std::filesystem;
@@ -85,17 +86,8 @@ int main(int argc, char** argv) {
       "compare-only", po::value<std::string>(),
       "run nothing: compare the rows of this TSV (an earlier --output) with --baseline");
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, options), vm);
-    if (vm.count("help")) {
-      std::cout << options << "\n";
-      return 0;
-    }
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "bench_plan: " << e.what() << "\n" << options << "\n";
-    return 2;
-  }
+  const int parsed = fleetplan::bench::parse_command_line(argc, argv, options, "bench_plan", vm);
+  if (parsed >= 0) return parsed;
   if (vm.count("compare-only")) {
     if (baseline_file.empty()) {
       std::cerr << "bench_plan: --compare-only needs --baseline\n";

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "bench/common/bench_util.h"
+#include "bench/common/command_line.h"
 #include "bench/temporal/temporal_results.h"
 
 namespace fs = std::filesystem;
@@ -82,17 +83,8 @@ int main(int argc, char** argv) {
       "compare-only", po::value<std::string>(),
       "run nothing: compare the rows of this TSV (an earlier --output) with --reference");
   po::variables_map vm;
-  try {
-    po::store(po::parse_command_line(argc, argv, options), vm);
-    if (vm.count("help")) {
-      std::cout << options << "\n";
-      return 0;
-    }
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "bench_temporal: " << e.what() << "\n" << options << "\n";
-    return 2;
-  }
+  const int parsed = fleetplan::bench::parse_command_line(argc, argv, options, "bench_temporal", vm);
+  if (parsed >= 0) return parsed;
   if (reference_file.empty()) reference_file = benchmarks + "/optic.tsv";
   std::vector<TemporalRow> reference;
   try {
