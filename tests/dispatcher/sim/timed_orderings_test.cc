@@ -27,16 +27,28 @@ Scenario hold_while_loading(double holder_x, double loader_x) {
   return scenario;
 }
 
+// A run of hold_while_loading (or a variant) in which both actions got done.
+struct Run {
+  SimulationResult result;
+  ActionOutcome hold, load;
+};
+
+Run run_to_the_end(const Scenario& scenario, const std::string& policy) {
+  Run r;
+  r.result = run(scenario, policy);
+  const std::vector<std::string> problems = check_invariants(scenario, r.result);
+  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
+  r.hold = outcome(r.result, "t", "hold");
+  r.load = outcome(r.result, "t", "load");
+  EXPECT_TRUE(r.hold.done);
+  EXPECT_TRUE(r.load.done);
+  return r;
+}
+
 // Holder arrives at 2 and holds 2..3; the loader arrives at 8 and loads 8..13; the hold goes on
 // (a wait at its place) until 13.
 TEST_P(TimedOrderings, HoldLastsUntilTheLoadIsDone) {
-  const Scenario scenario = hold_while_loading(0, 10);
-  const SimulationResult result = run(scenario, GetParam());
-  EXPECT_TRUE(check_invariants(scenario, result).empty());
-  const ActionOutcome& hold = outcome(result, "t", "hold");
-  const ActionOutcome& load = outcome(result, "t", "load");
-  ASSERT_TRUE(hold.done);
-  ASSERT_TRUE(load.done);
+  const auto [result, hold, load] = run_to_the_end(hold_while_loading(0, 10), GetParam());
   EXPECT_EQ(hold.robot, "holder");
   EXPECT_EQ(load.robot, "loader");
   EXPECT_DOUBLE_EQ(hold.start, 2);
@@ -66,13 +78,7 @@ TEST_P(TimedOrderings, FaultDuringTheHold) {
   recover.time = 6;
   recover.kind = FleetEventKind::kRecover;
   scenario.events = {fail, recover};
-  const SimulationResult result = run(scenario, GetParam());
-  const std::vector<std::string> problems = check_invariants(scenario, result);
-  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
-  const ActionOutcome& hold = outcome(result, "t", "hold");
-  const ActionOutcome& load = outcome(result, "t", "load");
-  ASSERT_TRUE(hold.done);
-  ASSERT_TRUE(load.done);
+  const auto [result, hold, load] = run_to_the_end(scenario, GetParam());
   EXPECT_DOUBLE_EQ(load.end, 13);
   EXPECT_GE(hold.end, load.end);
 }
@@ -97,13 +103,7 @@ TEST_P(TimedOrderings, OneRobotForBothIsReportedNotLost) {
 // The loader is there first (at 0, from 0) and waits for the hold to start: the holder arrives at
 // 10 (from 12), holds 10..11 and on until the load (10..15) is done.
 TEST_P(TimedOrderings, LoadWaitsForTheHoldToStart) {
-  const Scenario scenario = hold_while_loading(12, 2);
-  const SimulationResult result = run(scenario, GetParam());
-  EXPECT_TRUE(check_invariants(scenario, result).empty());
-  const ActionOutcome& hold = outcome(result, "t", "hold");
-  const ActionOutcome& load = outcome(result, "t", "load");
-  ASSERT_TRUE(hold.done);
-  ASSERT_TRUE(load.done);
+  const auto [result, hold, load] = run_to_the_end(hold_while_loading(12, 2), GetParam());
   EXPECT_DOUBLE_EQ(hold.start, 10);
   EXPECT_DOUBLE_EQ(load.start, 10);
   EXPECT_DOUBLE_EQ(load.end, 15);
