@@ -1,12 +1,12 @@
-// The landmark-count heuristic of LAMA (Richter & Westphal 2010), path-dependent.
-//
-// Each state remembers which landmarks the path to it has reached ("past"): the initial state's
-// true landmarks, then past(child) = past(parent) + landmarks true in child; a state reached by
-// several paths keeps the intersection. The estimate sums the cost of every landmark still to
-// reach plus every reached one that is needed again: false now and either a goal or a
-// greedy-necessary parent of a landmark still to reach. With reasonable orderings p -> q, a q
-// reached before p is not remembered (as LAMA accepts a landmark only after its parents): it
-// will be needed again after p.
+// The landmark-count heuristic of LAMA (Richter & Westphal 2010), path-dependent, with Fast
+// Downward's landmark statuses. Each state has two sets: "past", the landmarks reached on the
+// path to it, and "future", those still to reach or to reach again; a state reached by several
+// paths keeps the intersection of past and the union of future. From parent to child: a
+// landmark true in the child is past and no longer future; then a goal false in the child, a
+// greedy-necessary parent false in the child of a landmark not past, and the head of a
+// reasonable ordering whose tail is not past become future - and stay so until they hold. At the
+// start, a true landmark is future when ordered after one that is not. The estimate sums the
+// cost of the future landmarks.
 // A disjunctive landmark (LandmarkFactory::kRhw) is reached when any of its facts holds, a
 // "not f" landmark when f is false. Dead end (as Fast Downward's lmcount): a needed landmark
 // without achievers, or one never reached whose achievers none can reach before it holds.
@@ -41,8 +41,8 @@ class LandmarkCountHeuristic : public Heuristic {
 
  private:
   StateWord* past(int state_id);
-  // Marks in scratch_ the landmarks true in `state` (reasonable parents first, if ordered).
-  void accept_true_landmarks(const StateView& state);
+  // Progresses the statuses in scratch_ (the parent's) to `state`.
+  void progress(const StateView& state);
   bool has_past(int state_id) const {
     return state_id < static_cast<int>(has_past_.size()) && has_past_[state_id];
   }
@@ -56,10 +56,10 @@ class LandmarkCountHeuristic : public Heuristic {
   bool reasonable_orderings_ = true;
   LandmarkGraph graph_;
   int words_ = 0;
-  std::vector<StateWord> past_;  // words_ per state id
+  std::vector<StateWord> past_;  // per state id: words_ of past, then words_ of future
   std::vector<char> has_past_;
   std::vector<StateWord> scratch_;
-  std::vector<int> ordered_scratch_;
+  std::vector<char> holds_;
 };
 
 }  // namespace fleetplan::planner

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <deque>
 #include <iterator>
+#include <set>
+#include <utility>
 
+#include "planner/ground/variable_order.h"
 #include "planner/heuristics/landmark_rhw.h"
 #include "planner/heuristics/relaxed_task.h"
 
@@ -326,7 +329,162 @@ void LandmarkGraph::build_h1(const GroundTask& task, const LandmarkGraphOptions&
       exact_first_achievers ? "" : " (approximate first achievers)");
 }
 
+// Hoffmann, Porteous & Sebastia's reasonable orderings as Fast Downward's
+// lm_reasonable_orders_hps approximates them, over its finite-domain variables
+// (planner/ground/variable_order.h): a goal landmark q gets p -> q from every landmark p that
+// interferes with q; another landmark q, from the natural ancestors of the other parents of
+// q's greedy-necessary children that interfere with it. p interferes with q when p and q are
+// mutex (one variable, or a mutex group), or every achiever of p has one same effect e on
+// another variable than p's, e mutex with q (a delete-only effect sets a "none of those"
+// value). An ordering already there (natural or greedy-necessary) is not weakened.
+void LandmarkGraph::add_hps_orderings(const GroundTask& task) {
+  const std::vector<int> var = fast_downward_order(task).fact_rank;
+  std::vector<std::vector<int>> groups_of(task.num_facts());
+  for (int g = 0; g < static_cast<int>(task.mutex_groups.size()); ++g) {
+    for (FactId f : task.mutex_groups[g]) {
+      if (f >= 0 && f < task.num_facts()) groups_of[f].push_back(g);
+    }
+  }
+  for (auto& gs : groups_of) {
+    std::sort(gs.begin(), gs.end());
+    gs.erase(std::unique(gs.begin(), gs.end()), gs.end());
+  }
+  std::vector<int> var_size(task.num_facts() + 1, 0);
+  for (FactId f = 0; f < task.num_facts(); ++f) ++var_size[var[f]];
+  constexpr int kNone = -1;  // a variable's "none of those" value (or a binary one's negation)
+  using Value = std::pair<int, int>;  // (variable, fact or kNone)
+  const auto mutex = [&](const Value& e, FactId b) {
+    if (e.first == var[b]) return e.second != b;
+    if (e.second == kNone) return false;
+    const auto& x = groups_of[e.second];
+    const auto& y = groups_of[b];
+    std::vector<int> common;
+    std::set_intersection(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(common));
+    return !common.empty();
+  };
+  // Shared unconditional effects (other variables than a's) of the operators adding a.
+  std::vector<std::vector<Value>> shared_cache(task.num_facts());
+  std::vector<char> shared_done(task.num_facts(), 0);
+  std::vector<std::vector<OperatorId>> adders(task.num_facts());
+  for (OperatorId o = 0; o < task.num_operators(); ++o) {
+    for (const GroundEffect& e : task.operators[o].effects) {
+      if (e.is_add && (adders[e.fact].empty() || adders[e.fact].back() != o)) {
+        adders[e.fact].push_back(o);
+      }
+    }
+  }
+  const auto shared_effects = [&](FactId a) -> const std::vector<Value>& {
+    if (shared_done[a]) return shared_cache[a];
+    shared_done[a] = 1;
+    std::vector<Value> shared;
+    bool first = true;
+    for (OperatorId o : adders[a]) {
+      const GroundOperator& op = task.operators[o];
+      std::vector<Value> effs;
+      std::set<int> assigned;
+      for (const GroundEffect& e : op.effects) {
+        if (e.is_add && e.condition.empty() && var[e.fact] != var[a]) {
+          effs.push_back({var[e.fact], e.fact});
+          assigned.insert(var[e.fact]);
+        }
+      }
+      for (const GroundEffect& e : op.effects) {
+        if (e.is_add || !e.condition.empty() || var[e.fact] == var[a]) continue;
+        if (assigned.count(var[e.fact])) continue;
+        const bool binary = var_size[var[e.fact]] == 1;
+        const bool required = std::binary_search(op.precondition.pos.begin(),
+                                                 op.precondition.pos.end(), e.fact);
+        if (binary || required) {
+          effs.push_back({var[e.fact], kNone});
+          assigned.insert(var[e.fact]);
+        }
+      }
+      std::sort(effs.begin(), effs.end());
+      effs.erase(std::unique(effs.begin(), effs.end()), effs.end());
+      if (first) {
+        shared = std::move(effs);
+        first = false;
+      } else {
+        std::vector<Value> next;
+        std::set_intersection(shared.begin(), shared.end(), effs.begin(), effs.end(),
+                              std::back_inserter(next));
+        shared = std::move(next);
+      }
+      if (shared.empty()) break;
+    }
+    shared_cache[a] = std::move(shared);
+    return shared_cache[a];
+  };
+  const auto simple = [&](int i) {
+    return !landmarks_[i].disjunctive && landmarks_[i].facts.size() == 1 && landmarks_[i].fact >= 0;
+  };
+  // Does achieving landmark pa make landmark pb false?
+  const auto interferes = [&](int pa, int pb) {
+    const FactId a = landmarks_[pa].fact, b = landmarks_[pb].fact;
+    if (a == b) return false;
+    if (mutex({var[a], a}, b)) return true;
+    for (const Value& e : shared_effects(a)) {
+      if (e.second != b && mutex(e, b)) return true;
+    }
+    return false;
+  };
+  const auto has_edge = [&](int from, int to) {
+    const Landmark& lm = landmarks_[to];
+    return std::find(lm.natural_parents.begin(), lm.natural_parents.end(), from) !=
+               lm.natural_parents.end() ||
+           std::find(lm.greedy_necessary_parents.begin(), lm.greedy_necessary_parents.end(),
+                     from) != lm.greedy_necessary_parents.end();
+  };
+  const auto add = [&](int from, int to) {
+    if (from == to || has_edge(from, to)) return;
+    auto& rp = landmarks_[to].reasonable_parents;
+    if (std::find(rp.begin(), rp.end(), from) != rp.end()) return;
+    rp.push_back(from);
+    ++num_reasonable_;
+  };
+  const auto parents_of = [&](int i, auto&& visit) {
+    for (int p : landmarks_[i].natural_parents) visit(p);
+    for (int p : landmarks_[i].greedy_necessary_parents) visit(p);
+  };
+  for (int q = 0; q < size(); ++q) {
+    if (!simple(q)) continue;
+    if (landmarks_[q].is_goal) {
+      for (int p = 0; p < size(); ++p) {
+        if (p != q && simple(p) && interferes(p, q)) add(p, q);
+      }
+      continue;
+    }
+    std::vector<char> candidate(size(), 0);
+    for (int child : landmarks_[q].greedy_necessary_children) {
+      parents_of(child, [&](int parent) {
+        if (parent == q || landmarks_[parent].disjunctive) return;
+        candidate[parent] = 1;
+        // Ancestors through natural and greedy-necessary orderings.
+        std::vector<int> stack = {parent};
+        std::vector<char> seen(size(), 0);
+        while (!stack.empty()) {
+          const int n = stack.back();
+          stack.pop_back();
+          parents_of(n, [&](int a) {
+            if (seen[a]) return;
+            seen[a] = 1;
+            candidate[a] = 1;
+            stack.push_back(a);
+          });
+        }
+      });
+    }
+    for (int p = 0; p < size(); ++p) {
+      if (candidate[p] && p != q && simple(p) && interferes(p, q)) add(p, q);
+    }
+  }
+}
+
 void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_orderings) {
+  if (mutex_orderings) {
+    add_hps_orderings(task);
+    return;
+  }
   std::vector<char> is_goal(task.num_facts(), 0);
   for (const Landmark& lm : landmarks_) {
     if (lm.is_goal && !lm.disjunctive && lm.fact >= 0) is_goal[lm.fact] = 1;

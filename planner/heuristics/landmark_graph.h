@@ -8,14 +8,15 @@
 // Orderings: q -> p is natural when q is in p's label; greedy-necessary when q is in the
 // precondition of every first achiever of p (an achiever applicable in the relaxation before p
 // is reached). Greedy-necessary orderings tell which reached landmarks are needed again.
-// Reasonable orderings (Hoffmann, Porteous & Sebastia 2004) to a goal q: p -> q when achieving
-// p makes q false, so reaching q first wastes it. By default p is a goal too and the test is a
-// delete test: every achiever of p, or of a greedy-necessary parent of p, deletes q. With
-// LandmarkGraphOptions::mutex_orderings, as Fast Downward's reasonable_orders_hps, p is any
-// landmark and q may also be mutex (GroundTask::mutex_groups) with p, with a fact every
-// achiever of p adds, or with a greedy-necessary parent of p. That option is off by default:
-// measured, it loses parking (pfile09-033: 3.5 s -> timeout) and gains nowhere (see
-// bench/plan/README.md).
+// Reasonable orderings (Hoffmann, Porteous & Sebastia 2004): p -> q when achieving p makes q
+// false, so reaching q first wastes it. By default only goals q are ordered, after goals p whose
+// every achiever (or that of a greedy-necessary parent of p) deletes q. With
+// LandmarkGraphOptions::mutex_orderings (lama-first's choice), as Fast Downward's
+// lm_reasonable_orders_hps over its finite-domain variables (planner/ground/variable_order.h): a
+// goal q after every landmark p that interferes with it, any other q after the natural and
+// greedy-necessary ancestors of the other parents of q's greedy-necessary children that
+// interfere with it; p interferes with q when they are mutex (one variable or a mutex group) or
+// every achiever of p has one same effect on another variable that is mutex with q.
 // LandmarkGraphOptions::factory = kRhw builds the landmarks with RHW's back-chaining instead
 // (planner/heuristics/landmark_rhw.h), with disjunctive landmarks: a landmark is then a set of
 // facts, reached when any of them holds.
@@ -100,6 +101,7 @@ class LandmarkGraph {
   void build_h1(const GroundTask& task, const LandmarkGraphOptions& options);
   void build_rhw(const GroundTask& task, const LandmarkGraphOptions& options);
   void add_reasonable_orderings(const GroundTask& task, bool mutex_orderings);
+  void add_hps_orderings(const GroundTask& task);
 
   std::vector<Landmark> landmarks_;
   std::vector<int> landmark_of_fact_;

@@ -22,6 +22,7 @@ struct Node {
   bool is_goal = false;
   bool in_init = false;
   std::vector<OperatorId> first_achievers;
+  std::vector<int> forward;  // facts unreachable before this landmark (see expand)
 };
 
 class RhwFactory {
@@ -84,6 +85,17 @@ std::vector<Landmark> RhwFactory::run(CostType cost_type, RhwStatistics& stats) 
     const int n = queue_.front();
     queue_.pop_front();
     if (!nodes_[n].removed && !nodes_[n].in_init) expand(n);
+  }
+  // Forward orderings (as Fast Downward's RHW factory): a landmark is naturally ordered before
+  // each simple landmark that is unreachable without it.
+  for (std::size_t n = 0; n < nodes_.size(); ++n) {
+    if (nodes_[n].removed) continue;
+    for (int p : nodes_[n].forward) {
+      const int m = node_of_fact_[p];
+      if (m >= 0 && !nodes_[m].disjunctive && !nodes_[m].removed) {
+        add_edge(static_cast<int>(n), m, Order::kNatural);
+      }
+    }
   }
 
   std::vector<int> index(nodes_.size(), -1);
@@ -262,6 +274,28 @@ void RhwFactory::expand(int n) {
   std::sort(firsts.begin(), firsts.end());
   firsts.erase(std::unique(firsts.begin(), firsts.end()), firsts.end());
   nodes_[n].first_achievers = firsts;
+  if (exact) {
+    // Facts not reached without n, and no achiever of which also achieves n.
+    std::vector<char> achieves_n(task_.num_operators(), 0);
+    for (int f : facts) {
+      for (int r : relaxed_.achievers(f)) {
+        if (relaxed_.ops()[r].op >= 0) achieves_n[relaxed_.ops()[r].op] = 1;
+      }
+    }
+    for (int p = 0; p < task_.num_facts(); ++p) {
+      if (reached_[p] || task_.facts[p].is_derived) continue;
+      if (std::binary_search(facts.begin(), facts.end(), p)) continue;
+      bool shared = false;
+      for (int r : relaxed_.achievers(p)) {
+        const OperatorId o = relaxed_.ops()[r].op;
+        if (o >= 0 && achieves_n[o]) {
+          shared = true;
+          break;
+        }
+      }
+      if (!shared) nodes_[n].forward.push_back(p);
+    }
+  }
   if (pres.empty()) {
     // No achiever is reachable in the relaxation over literals: the task is unsolvable.
     stats_->unreachable = stats_->unreachable || exact;

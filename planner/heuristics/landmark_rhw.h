@@ -14,6 +14,8 @@
 //   variables: a value v of L's group is a landmark, naturally ordered before L, when the
 //   group's transition graph has no path from the initial value to L that avoids v and the
 //   values the exploration cannot reach before L.
+// - forward orderings: L is naturally ordered before every simple landmark that the exploration
+//   without L does not reach and that no achiever of L also achieves.
 // Every landmark found is back-chained in turn, breadth first. The relaxation is over literals
 // (landmark_literal_task.h), so "not f" can be a landmark as in Fast Downward's finite-domain
 // view; Landmark::facts encodes it as ~f.

@@ -142,13 +142,13 @@ TEST(LandmarkCount, PreferredOperatorsAreApplicableAchievers) {
   EXPECT_EQ(preferred, (std::vector<OperatorId>{1, 2}));
 }
 
-// With mutex_orderings: reasonable orderings from any landmark to a goal, and mutex groups in
-// the interference test.
-// A robot at a goes a -> c -> b and works at b; goals {done, at-a}. The delete test: the
-// achiever of at-c deletes at-a (at-c -> at-a), and at-c is a greedy-necessary parent of at-b
-// (at-b -> at-a). Nothing that done needs deletes at-a, though: only the group
-// {at-a, at-b, at-c} shows that done's greedy-necessary parent at-b makes at-a false, so
-// done -> at-a as well (at-a, true initially, is needed again after all three).
+// With mutex_orderings: Fast Downward's reasonable orderings (lm_reasonable_orders_hps), with the
+// mutex groups in the interference test. A robot at a goes a -> c -> b and works at b; goals
+// {done, at-a}. p interferes with the goal at-a when p is mutex with at-a, or every achiever of
+// p has an effect mutex with at-a: go a c (the achiever of at-c) deletes at-a, so at-c -> at-a.
+// at-b's achiever deletes at-c only, and done's deletes nothing: only the group {at-a, at-b,
+// at-c} shows that at-b is mutex with at-a, so at-b -> at-a as well. Nothing orders done
+// (Fast Downward leaves out the test through greedy-necessary parents).
 TEST(LandmarkGraph, MutexGroupsGiveReasonableOrderings) {
   testing::TaskBuilder b;
   const FactId at_a = b.fact("at a"), at_b = b.fact("at b"), at_c = b.fact("at c"),
@@ -170,30 +170,27 @@ TEST(LandmarkGraph, MutexGroupsGiveReasonableOrderings) {
   {
     const LandmarkGraph graph(task, options);
     ASSERT_EQ(graph.size(), 4);
-    EXPECT_EQ(graph.num_reasonable_orderings(), 2);
-    std::vector<int> parents = graph.landmarks()[graph.find(at_a)].reasonable_parents;
-    std::sort(parents.begin(), parents.end());
-    std::vector<int> expected{graph.find(at_b), graph.find(at_c)};
-    std::sort(expected.begin(), expected.end());
-    EXPECT_EQ(parents, expected);
+    EXPECT_EQ(graph.num_reasonable_orderings(), 1);
+    EXPECT_EQ(graph.landmarks()[graph.find(at_a)].reasonable_parents,
+              std::vector<int>{graph.find(at_c)});
   }
   task.mutex_groups = {{at_a, at_b, at_c}};
   const LandmarkGraph graph(task, options);
   ASSERT_EQ(graph.size(), 4);
-  EXPECT_EQ(graph.num_reasonable_orderings(), 3);
+  EXPECT_EQ(graph.num_reasonable_orderings(), 2);
   std::vector<int> parents = graph.landmarks()[graph.find(at_a)].reasonable_parents;
   std::sort(parents.begin(), parents.end());
-  std::vector<int> expected{graph.find(at_b), graph.find(at_c), graph.find(done)};
+  std::vector<int> expected{graph.find(at_b), graph.find(at_c)};
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(parents, expected);
   EXPECT_TRUE(graph.landmarks()[graph.find(done)].reasonable_parents.empty());
 
-  // Landmark count along a -> c -> a (back too early): at-a is not accepted again before at-b
-  // and done, so it still counts: h = at-b + done + at-a = 3 (at-c was reached).
+  // Landmark count (Fast Downward's past/future statuses) along a -> c -> b: at-a holds at the
+  // start but is ordered after at-b and at-c, which do not, so it is to be reached again.
   LandmarkCountHeuristic h(task, CostType::kOne, false, true, true);
   const auto s0 = pack(task, {at_a}), s1 = pack(task, {at_c}), s2 = pack(task, {at_b});
   h.notify_initial_state(StateView(s0), 0);
-  EXPECT_EQ(h.compute(StateView(s0), 0, nullptr), 3);  // at-c, at-b, done
+  EXPECT_EQ(h.compute(StateView(s0), 0, nullptr), 4);  // at-c, at-b, done, at-a again
   h.notify_transition(0, 0, StateView(s1), 1);
   EXPECT_EQ(h.compute(StateView(s1), 1, nullptr), 3);  // at-b, done, at-a (a goal, lost)
   h.notify_transition(1, 1, StateView(s2), 2);
