@@ -152,24 +152,6 @@ Label deleted_by_all_achievers(const GroundTask& task, const Landmark& lm) {
   return out;
 }
 
-// Facts that every achiever of `lm` surely adds besides lm's fact (unconditional adds).
-Label added_by_all_achievers(const GroundTask& task, const Landmark& lm) {
-  Label out;
-  bool first = true;
-  for (OperatorId o : lm.achievers) {
-    Label adds;
-    for (const GroundEffect& e : task.operators[o].effects) {
-      if (e.is_add && e.condition.empty() && e.fact != lm.fact) adds.push_back(e.fact);
-    }
-    std::sort(adds.begin(), adds.end());
-    adds.erase(std::unique(adds.begin(), adds.end()), adds.end());
-    out = first ? adds : intersect(out, adds);
-    first = false;
-    if (out.empty()) break;
-  }
-  return out;
-}
-
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions& options)
@@ -485,48 +467,23 @@ void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_
     add_hps_orderings(task);
     return;
   }
+  // Without mutex orderings: goals only, with the delete test.
   std::vector<char> is_goal(task.num_facts(), 0);
   for (const Landmark& lm : landmarks_) {
     if (lm.is_goal && !lm.disjunctive && lm.fact >= 0) is_goal[lm.fact] = 1;
   }
-  // mutex_with[f]: the facts sharing a mutex group with f (a group's facts can never hold
-  // together, so making f true makes them false).
-  std::vector<Label> mutex_with(task.num_facts());
-  static const std::vector<std::vector<FactId>> kNoGroups;
-  for (const std::vector<FactId>& group : mutex_orderings ? task.mutex_groups : kNoGroups) {
-    for (FactId f : group) {
-      if (f < 0 || f >= task.num_facts() || landmark_of_fact_[f] < 0) continue;
-      for (FactId g : group) {
-        if (g != f && g >= 0 && g < task.num_facts()) mutex_with[f].push_back(g);
-      }
-    }
-  }
-  for (Label& m : mutex_with) {
-    std::sort(m.begin(), m.end());
-    m.erase(std::unique(m.begin(), m.end()), m.end());
-  }
-  const auto falsified_by = [&](FactId f) -> const Label& {
-    static const Label kNone;
-    return f >= 0 && f < task.num_facts() ? mutex_with[f] : kNone;
-  };
   std::vector<std::vector<int>> before(size());  // before[q]: landmarks p with p -> q
   for (int p = 0; p < size(); ++p) {
     const Landmark& lm = landmarks_[p];
     if (lm.true_in_initial_state) continue;       // reached from the start: would never hold q back
     if (lm.disjunctive || lm.fact < 0) continue;  // disjunctions and "not f": no test here
-    if (!mutex_orderings && !lm.is_goal) continue;
-    // Facts made false whenever p is achieved (the interference test of Hoffmann, Porteous &
-    // Sebastia, as Fast Downward's reasonable_orders_hps): what every achiever of p deletes,
-    // what is mutex with p or with a fact every achiever of p adds, and what is mutex with, or
-    // deleted by every achiever of, a greedy-necessary parent of p.
-    Label interfering = unite(deleted_by_all_achievers(task, lm), falsified_by(lm.fact));
-    for (FactId e : added_by_all_achievers(task, lm)) {
-      interfering = unite(interfering, falsified_by(e));
-    }
+    if (!lm.is_goal) continue;
+    // Facts made false whenever p is achieved: what every achiever of p, or of a
+    // greedy-necessary parent of p, deletes.
+    Label interfering = deleted_by_all_achievers(task, lm);
     for (int x : lm.greedy_necessary_parents) {
       if (landmarks_[x].disjunctive || landmarks_[x].fact < 0) continue;
       interfering = unite(interfering, deleted_by_all_achievers(task, landmarks_[x]));
-      interfering = unite(interfering, falsified_by(landmarks_[x].fact));
     }
     for (FactId q : interfering) {
       const int qi = q < task.num_facts() ? landmark_of_fact_[q] : -1;
