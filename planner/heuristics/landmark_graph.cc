@@ -164,7 +164,8 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, const LandmarkGraphOptions&
 }
 
 void LandmarkGraph::build_rhw(const GroundTask& task, const LandmarkGraphOptions& options) {
-  const RelaxedTask relaxed(task, options.cost_type);
+  // Reachability only: the order of the relaxation does not matter here.
+  const RelaxedTask relaxed(task, options.cost_type, RelaxedOrder::task());
   const std::vector<PropId> init = relaxed.initial_props();
   {
     // The goal must be relaxed-reachable: back-chaining assumes every landmark has an achiever.
@@ -201,7 +202,7 @@ void LandmarkGraph::build_rhw(const GroundTask& task, const LandmarkGraphOptions
       landmarks_[parent].greedy_necessary_children.push_back(i);
     }
   }
-  add_reasonable_orderings(task, options.mutex_orderings);
+  add_reasonable_orderings(task, options.mutex_orderings, options.order);
   spdlog::info(
       "RHW landmarks: {} ({} disjunctive), {} orderings ({} greedy-necessary, {} from "
       "lookahead), {} reasonable; {} explorations, {} mutex groups{}",
@@ -223,7 +224,8 @@ void LandmarkGraph::build_rhw(const GroundTask& task, const LandmarkGraphOptions
 }
 
 void LandmarkGraph::build_h1(const GroundTask& task, const LandmarkGraphOptions& options) {
-  const RelaxedTask relaxed(task, options.cost_type);
+  // Labels, reachability and sorted achiever sets: the order of the relaxation does not matter.
+  const RelaxedTask relaxed(task, options.cost_type, RelaxedOrder::task());
   std::vector<Label> label;
   std::vector<char> reached;
   const std::vector<PropId> init = relaxed.initial_props();
@@ -304,7 +306,7 @@ void LandmarkGraph::build_h1(const GroundTask& task, const LandmarkGraphOptions&
       landmarks_[parent].greedy_necessary_children.push_back(i);
     }
   }
-  add_reasonable_orderings(task, options.mutex_orderings);
+  add_reasonable_orderings(task, options.mutex_orderings, options.order);
   spdlog::debug(
       "landmarks: {} fact landmarks, {} natural, {} reasonable orderings ({} mutex groups){}",
       size(), num_orderings_, num_reasonable_, task.mutex_groups.size(),
@@ -319,8 +321,9 @@ void LandmarkGraph::build_h1(const GroundTask& task, const LandmarkGraphOptions&
 // mutex (one variable, or a mutex group), or every achiever of p has one same effect e on
 // another variable than p's, e mutex with q (a delete-only effect sets a "none of those"
 // value). An ordering already there (natural or greedy-necessary) is not weakened.
-void LandmarkGraph::add_hps_orderings(const GroundTask& task) {
-  const std::vector<int> var = fast_downward_order(task).fact_rank;
+void LandmarkGraph::add_hps_orderings(const GroundTask& task, const TieBreakingOrder* order) {
+  const std::vector<int> var =
+      order != nullptr ? order->fact_rank : fast_downward_order(task).fact_rank;
   std::vector<std::vector<int>> groups_of(task.num_facts());
   for (int g = 0; g < static_cast<int>(task.mutex_groups.size()); ++g) {
     for (FactId f : task.mutex_groups[g]) {
@@ -462,9 +465,10 @@ void LandmarkGraph::add_hps_orderings(const GroundTask& task) {
   }
 }
 
-void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_orderings) {
+void LandmarkGraph::add_reasonable_orderings(const GroundTask& task, bool mutex_orderings,
+                                             const TieBreakingOrder* order) {
   if (mutex_orderings) {
-    add_hps_orderings(task);
+    add_hps_orderings(task, order);
     return;
   }
   // Without mutex orderings: goals only, with the delete test.

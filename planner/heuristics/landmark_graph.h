@@ -24,6 +24,7 @@
 
 #include <vector>
 
+#include "planner/ground/variable_order.h"
 #include "planner/ground_task.h"
 #include "planner/heuristics/heuristic.h"
 
@@ -81,6 +82,8 @@ struct LandmarkGraphOptions {
   long long max_first_achiever_work = 200'000'000;
   // Reasonable orderings from every landmark, with the mutex groups (see above).
   bool mutex_orderings = false;
+  // Fast Downward's variables for the mutex orderings, if the caller has them (computed if not).
+  const TieBreakingOrder* order = nullptr;
   RhwOptions rhw;
 };
 
@@ -100,8 +103,9 @@ class LandmarkGraph {
  private:
   void build_h1(const GroundTask& task, const LandmarkGraphOptions& options);
   void build_rhw(const GroundTask& task, const LandmarkGraphOptions& options);
-  void add_reasonable_orderings(const GroundTask& task, bool mutex_orderings);
-  void add_hps_orderings(const GroundTask& task);
+  void add_reasonable_orderings(const GroundTask& task, bool mutex_orderings,
+                                const TieBreakingOrder* order);
+  void add_hps_orderings(const GroundTask& task, const TieBreakingOrder* order);
 
   std::vector<Landmark> landmarks_;
   std::vector<int> landmark_of_fact_;

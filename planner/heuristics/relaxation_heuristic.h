@@ -23,7 +23,7 @@ class RelaxationExploration {
  public:
   enum class Combine { kSum, kMax };
   RelaxationExploration(const GroundTask& task, CostType cost_type,
-                        RelaxedOrder order = RelaxedOrder::kFastDownward);
+                        RelaxedOrder order = {});
 
   // Explores from `state`; returns the cost of the goal (combined like preconditions), or
   // kRelaxedInfinity if some goal proposition is unreachable. With `stop_at_goals` the
@@ -96,7 +96,7 @@ class MaxHeuristic : public Heuristic {
 class FFHeuristic : public Heuristic {
  public:
   FFHeuristic(const GroundTask& task, CostType cost_type,
-              RelaxedOrder order = RelaxedOrder::kFastDownward);
+              RelaxedOrder order = {});
   int compute(const StateView& state, int state_id, std::vector<OperatorId>* preferred) override;
   std::string name() const override { return "ff"; }
   bool offers_preferred() const override { return true; }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 
-#include "planner/ground/variable_order.h"
 
 namespace fleetplan::planner {
 
@@ -181,8 +180,11 @@ RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type, RelaxedOrde
   // propositions by variable (planner/ground/variable_order.h).
   std::vector<OperatorId> by_name(task.num_operators());
   prop_rank_.assign(num_props_, 0);
-  if (relaxed_order == RelaxedOrder::kFastDownward) {
-    const TieBreakingOrder order = fast_downward_order(task);
+  if (relaxed_order.fast_downward) {
+    const TieBreakingOrder computed =
+        relaxed_order.precomputed != nullptr ? TieBreakingOrder{} : fast_downward_order(task);
+    const TieBreakingOrder& order =
+        relaxed_order.precomputed != nullptr ? *relaxed_order.precomputed : computed;
     for (OperatorId o = 0; o < task.num_operators(); ++o) by_name[order.name_rank[o]] = o;
     for (FactId f = 0; f < num_facts_; ++f) prop_rank_[f] = order.fact_rank[f];
     for (const auto& [f, neg] : negated_derived_) prop_rank_[neg] = order.fact_rank[f];
@@ -190,7 +192,7 @@ RelaxedTask::RelaxedTask(const GroundTask& task, CostType cost_type, RelaxedOrde
     for (OperatorId o = 0; o < task.num_operators(); ++o) by_name[o] = o;
     for (int p = 0; p < num_props_; ++p) prop_rank_[p] = p;
   }
-  sort_state_props_ = relaxed_order == RelaxedOrder::kFastDownward;
+  sort_state_props_ = relaxed_order.fast_downward;
   const auto by_rank = [&](PropId a, PropId b) {
     const int ra = a < static_cast<int>(prop_rank_.size()) ? prop_rank_[a] : num_facts_ + a;
     const int rb = b < static_cast<int>(prop_rank_.size()) ? prop_rank_[b] : num_facts_ + b;

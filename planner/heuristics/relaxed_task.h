@@ -25,6 +25,7 @@
 
 #include <vector>
 
+#include "planner/ground/variable_order.h"
 #include "planner/ground_task.h"
 #include "planner/heuristics/heuristic.h"
 
@@ -43,14 +44,22 @@ struct RelaxedOperator {
 static_assert(sizeof(RelaxedOperator) == 28, "keep relaxed operators small");
 
 // The order of relaxed operators and state propositions, which decides ties between equally
-// cheap supporters: Fast Downward's (the default), or the task's own (operator id, fact id; the
-// temporal planner's, whose search was tuned with it).
-enum class RelaxedOrder { kFastDownward, kTask };
+// cheap supporters: Fast Downward's (the default; computed here unless the caller passes the
+// one it has already, as a LAMA phase shares one between its heuristics and its search), or the
+// task's own (operator id, fact id; the temporal planner's, whose search was tuned with it, and
+// any caller that only asks what is reachable).
+struct RelaxedOrder {
+  bool fast_downward = true;
+  const TieBreakingOrder* precomputed = nullptr;  // with fast_downward: this one, if given
+
+  static RelaxedOrder task() { return {false, nullptr}; }
+  static RelaxedOrder of(const TieBreakingOrder& order) { return {true, &order}; }
+};
 
 class RelaxedTask {
  public:
   RelaxedTask(const GroundTask& task, CostType cost_type,
-              RelaxedOrder order = RelaxedOrder::kFastDownward);
+              RelaxedOrder order = {});
 
   int num_props() const { return num_props_; }
   int num_facts() const { return num_facts_; }

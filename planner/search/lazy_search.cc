@@ -21,9 +21,11 @@ LazySearch::LazySearch(const GroundTask& task, SearchOptions options)
   }
   using Order = SearchOptions::SuccessorOrder;
   if (options_.successor_order == Order::kName || options_.successor_order == Order::kFastDownward) {
-    TieBreakingOrder order = fast_downward_order(task);
-    successor_rank_ = options_.successor_order == Order::kName ? std::move(order.name_rank)
-                                                              : std::move(order.operator_rank);
+    const TieBreakingOrder computed =
+        options_.order != nullptr ? TieBreakingOrder{} : fast_downward_order(task);
+    const TieBreakingOrder& order = options_.order != nullptr ? *options_.order : computed;
+    successor_rank_ =
+        options_.successor_order == Order::kName ? order.name_rank : order.operator_rank;
   }
 }
 

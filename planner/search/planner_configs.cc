@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "planner/errors.h"
+#include "planner/ground/variable_order.h"
 #include "planner/heuristics/landmark_count.h"
 #include "planner/heuristics/lm_cut.h"
 #include "planner/heuristics/relaxation_heuristic.h"
@@ -19,6 +20,8 @@ namespace {
 
 // One search phase: the heuristics it owns and how to search with them.
 struct Phase {
+  // Fast Downward's orders, computed once for the heuristics and the search that share them.
+  std::unique_ptr<TieBreakingOrder> order;
   std::vector<std::unique_ptr<Heuristic>> owned;
   SearchOptions options;
   bool lazy = false;
@@ -51,8 +54,10 @@ Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType sear
                  bool greedy, int weight, const LamaVariant& variant = {}) {
   Phase p;
   p.lazy = true;
-  p.add(std::make_unique<FFHeuristic>(task, heuristic_costs), true);
+  p.order = std::make_unique<TieBreakingOrder>(fast_downward_order(task));
+  p.add(std::make_unique<FFHeuristic>(task, heuristic_costs, RelaxedOrder::of(*p.order)), true);
   LandmarkGraphOptions graph;
+  graph.order = p.order.get();
   graph.cost_type = heuristic_costs;
   graph.factory = variant.factory;
   graph.mutex_orderings = variant.mutex_orderings;
@@ -64,6 +69,7 @@ Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType sear
   p.options.weight = weight;
   p.options.reopen_closed = !greedy;
   p.options.successor_order = variant.successor_order;
+  p.options.order = p.order.get();
   return p;
 }
 
@@ -234,7 +240,7 @@ PlannerResult run_planner(const GroundTask& task, const PlannerOptions& options)
 
   {
     // Reachability only: no ties to break, so no need for Fast Downward's orders.
-    RelaxationExploration exploration(task, CostType::kOne, RelaxedOrder::kTask);
+    RelaxationExploration exploration(task, CostType::kOne, RelaxedOrder::task());
     StateModel model(task);
     const std::vector<StateWord> init = model.initial_state();
     if (!exploration.goal_reachable(StateView(init))) {

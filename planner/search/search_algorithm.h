@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "planner/ground/variable_order.h"
 #include "planner/ground_task.h"
 #include "planner/heuristics/heuristic.h"
 
@@ -57,6 +58,8 @@ struct SearchOptions {
   // Fast Downward's solve it. Parcprinter p26/p30 and pegsol p30 need Fast Downward's.
   enum class SuccessorOrder { kFastDownward, kOperatorId, kTrie, kName };
   SuccessorOrder successor_order = SuccessorOrder::kFastDownward;
+  // Fast Downward's orders for kFastDownward / kName, if the caller has them (computed if not).
+  const TieBreakingOrder* order = nullptr;
   // Open list key: greedy orders by h alone; otherwise by g + weight * h, ties by h.
   bool greedy = true;
   int weight = 1;

@@ -57,8 +57,8 @@ class TemporalSearch {
         relaxed_invariant_(relaxation_task(task, true, nullptr)),
         // The task's own tie-breaking order: the temporal search was tuned with it (with Fast
         // Downward's, floor-tile instance 1 needs 309,216 expansions and a longer makespan).
-        ff_plain_(relaxed_plain_, CostType::kOne, RelaxedOrder::kTask),
-        ff_invariant_(relaxed_invariant_, CostType::kOne, RelaxedOrder::kTask) {}
+        ff_plain_(relaxed_plain_, CostType::kOne, RelaxedOrder::task()),
+        ff_invariant_(relaxed_invariant_, CostType::kOne, RelaxedOrder::task()) {}
 
   TemporalPlan run();
 
