@@ -47,6 +47,8 @@ int run_ground(const CommandArgs& cmd) {
   row("problem", lifted.problem_name);
   row("facts", std::to_string(task.num_facts()) + " (" + std::to_string(derived) + " derived)");
   row("operators", std::to_string(task.num_operators()));
+  row("constant facts", fmt::format("{} removed ({} operators needing one false)",
+                                    stats.facts_constant, stats.operators_dropped_constant));
   row("axioms", std::to_string(task.axioms.size()) + " in " +
                     std::to_string(task.num_axiom_layers) + " layers");
   row("goal facts", std::to_string(task.goal.pos.size() + task.goal.neg.size()));

@@ -2,6 +2,7 @@
 add_library(fleetplan_ground
   action_cost.cc
   atom_model.cc
+  constant_facts.cc
   grounder.cc
   h2_pruning.cc
   instantiate.cc

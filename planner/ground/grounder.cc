@@ -5,6 +5,7 @@
 #include <chrono>
 #include <optional>
 
+#include "planner/ground/constant_facts.h"
 #include "planner/ground/h2_pruning.h"
 #include "planner/ground/instantiate.h"
 #include "planner/ground/invariants.h"
@@ -59,6 +60,13 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
     s.operators_dropped_mutex = remove_mutex_operators(result, groups).operators_removed;
     if (options.variable_relevance) variables = choose_variables(groups, result.num_facts());
   }
+  std::vector<Fact> constant_facts;
+  if (options.remove_constant_facts) {
+    ConstantFactStatistics c = remove_constant_facts(result);
+    s.facts_constant = c.constant.size();
+    s.operators_dropped_constant = c.operators_removed;
+    constant_facts = std::move(c.constant);
+  }
   if (options.h2_pruning) s.operators_dropped_h2 = remove_h2_unreachable(result).operators_removed;
   if (options.remove_irrelevant) {
     const bool by_variables = options.mutex_pruning && options.variable_relevance;
@@ -70,7 +78,9 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
   }
   compact(result);
   // Fact ids changed: instantiate the groups again on the final facts.
-  if (options.mutex_pruning) s.mutex_groups = instantiate_mutex_groups(invariants, result);
+  if (options.mutex_pruning) {
+    s.mutex_groups = instantiate_mutex_groups(invariants, result, constant_facts);
+  }
   result.mutex_groups = s.mutex_groups;
   s.ground_seconds = seconds_since(t1);
 
@@ -80,13 +90,15 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
   }
   spdlog::debug(
       "grounded {}/{}: {} rules, {} reachable atoms, {} action instances -> {} operators "
-      "({} contradictory, {} no-op, {} duplicate, {} mutex, {} irrelevant dropped), {} facts, {} "
+      "({} contradictory, {} no-op, {} duplicate, {} mutex, {} constant, {} irrelevant dropped), "
+      "{} facts ({} constant removed), {} "
       "axioms; "
       "normalise {:.3f} s, ground {:.3f} s",
       lifted.domain_name, lifted.problem_name, s.datalog_rules, s.reachable_atoms,
       s.reachable_actions, result.num_operators(), s.operators_dropped_contradictory,
       s.operators_dropped_noop, s.operators_dropped_duplicate, s.operators_dropped_mutex,
-      s.operators_dropped_irrelevant, result.num_facts(), result.axioms.size(), s.normalize_seconds,
+      s.operators_dropped_constant, s.operators_dropped_irrelevant, result.num_facts(),
+      s.facts_constant, result.axioms.size(), s.normalize_seconds,
       s.ground_seconds);
   return result;
 }

@@ -3,6 +3,7 @@
 // normalize (planner/normalize) -> relaxed exploration (relaxed_exploration.h) -> instantiation
 // of the reachable operators and axioms (instantiate.h) -> mutex groups from invariant synthesis
 // (invariants.h, mutex_groups.h) and removal of operators with mutex preconditions -> removal of
+// the facts true in every reachable state (constant_facts.h) -> removal of
 // what cannot help reach the goal (relevance.h), over Fast Downward's finite-domain variables.
 // Static atoms are evaluated away; only facts that can change, or that axioms derive, remain.
 #pragma once
@@ -27,6 +28,10 @@ struct GroundOptions {
   // Fast Downward drops an effect that cannot change the state (adding a fact the precondition
   // requires) and then an operator left without effects. Keep them when true.
   bool keep_noop_effects = false;
+  // Remove the facts true in every reachable state (true initially, never deleted), and what
+  // needs them false, as Fast Downward's translator drops a variable with one reachable value
+  // (constant_facts.h).
+  bool remove_constant_facts = true;
   // Remove operators whose precondition needs two facts that are never true together (h^2), on
   // tasks small enough for it (see h2_pruning.h). Off by default: h^2 proves more operators
   // useless than Fast Downward's mutex invariants, and the operator counts are meant to match
@@ -57,6 +62,8 @@ struct GroundStatistics {
   std::size_t operators_dropped_irrelevant = 0;
   std::size_t operators_dropped_h2 = 0;     // never applicable (h^2), see h2_pruning.h
   std::size_t operators_dropped_mutex = 0;  // mutex precondition, see mutex_groups.h
+  std::size_t facts_constant = 0;              // true in every reachable state, removed
+  std::size_t operators_dropped_constant = 0;  // needed a constant fact false, or only added one
   std::size_t invariant_candidates = 0;
   std::size_t invariants = 0;  // proved
   // Mutex groups of the returned task (fact ids of the result): at most one fact of a group is

@@ -121,6 +121,8 @@ GroundTemporalTask ground_temporal(const LiftedTemporalTask& lifted,
   using Kind = GroundTemporalTask::Kind;
   GroundOptions ground_options;
   ground_options.remove_irrelevant = options.remove_irrelevant;
+  // The snap actions' invariants look facts up by atom: keep every fact that can change.
+  ground_options.remove_constant_facts = false;
   GroundTemporalTask out;
   out.task = ground(lifted.task, nullptr, ground_options);
   out.minimize_total_time = lifted.task.metric == Metric::kMinimizeTotalTime;

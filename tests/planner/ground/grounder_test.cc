@@ -155,6 +155,78 @@ TEST(Grounder, NoopOperatorsAreDropped) {
   EXPECT_EQ(effects(kept, *find_operator(kept, "(move a a)")), (Names{"+(at-robby a)"}));
 }
 
+// A step takes the resource and frees it in one effect, the add wins: a resource that nothing
+// else takes is available in every reachable state.
+TEST(Grounder, FactsTrueInEveryStateAreRemoved) {
+  TaskBuilder b;
+  b.type("resource");
+  b.type("sheet");
+  b.objects("resource", {"r1", "r2"});
+  b.objects("sheet", {"s"});
+  b.predicate("available", {"resource"});
+  b.predicate("breakable", {"resource"});
+  b.predicate("jammed", {"resource"});
+  b.predicate("at-entry", {"sheet"});
+  b.predicate("at-exit", {"sheet"});
+  auto r = b.var("?r", 0, "resource"), sheet = b.var("?s", 1, "sheet");
+  b.action("use", {r, sheet},
+           conj({b.atom("available", {v(r)}), b.atom("at-entry", {v(sheet)})}),
+           {b.del("available", {v(r)}), b.add("available", {v(r)}),
+            b.del("at-entry", {v(sheet)}), b.add("at-exit", {v(sheet)})});
+  b.action("break", {r}, conj({b.atom("breakable", {v(r)}), b.atom("available", {v(r)})}),
+           {b.del("available", {v(r)})});
+  b.action("jam", {r}, neg(b.atom("available", {v(r)})), {b.add("jammed", {v(r)})});
+  b.init("available", {"r1"});
+  b.init("available", {"r2"});
+  b.init("breakable", {"r2"});
+  b.init("at-entry", {"s"});
+  b.goal(conj({b.atom("at-exit", {b.obj("s")}), b.atom("jammed", {b.obj("r2")})}));
+  GroundOptions all;
+  all.remove_irrelevant = false;
+  GroundStatistics stats;
+  const GroundTask t = ground(b.build(), &stats, all);
+  // (available r1) holds forever: it leaves (use r1 s)'s precondition, and (jam r1) can never
+  // apply. (available r2) can be lost, so it stays.
+  EXPECT_EQ(operator_names(t), (Names{"(break r2)", "(jam r2)", "(use r1 s)", "(use r2 s)"}));
+  EXPECT_EQ(render(t, find_operator(t, "(use r1 s)")->precondition), "(at-entry s)");
+  EXPECT_EQ(render(t, find_operator(t, "(use r2 s)")->precondition),
+            "(at-entry s) (available r2)");
+  EXPECT_EQ(fact_names(t),
+            (Names{"(at-entry s)", "(at-exit s)", "(available r2)", "(jammed r2)"}));
+  EXPECT_EQ(stats.facts_constant, 1u);
+  EXPECT_EQ(stats.operators_dropped_constant, 1u);
+
+  GroundOptions keep = all;
+  keep.remove_constant_facts = false;
+  const GroundTask kept = ground(b.build(), nullptr, keep);
+  ASSERT_NE(find_operator(kept, "(jam r1)"), nullptr);
+  EXPECT_EQ(render(kept, find_operator(kept, "(use r1 s)")->precondition),
+            "(at-entry s) (available r1)");
+}
+
+// A mutex group needs exactly one fact true initially, counted before the constant facts go (as
+// Fast Downward checks its groups on the initial state of the task before simplifying it): the
+// truck is at a and at b at the start, a is never left, so {(at t b), (at t c)} is no group.
+TEST(Grounder, MutexGroupsCountTheConstantFactsInTheInitialState) {
+  TaskBuilder b;
+  b.objects("object", {"t", "a", "b", "c"});
+  b.predicate("at", {"object", "object"});
+  b.predicate("road", {"object", "object"});
+  auto truck = b.var("?t", 0), from = b.var("?from", 1), to = b.var("?to", 2);
+  b.action("move", {truck, from, to},
+           conj({b.atom("at", {v(truck), v(from)}), b.atom("road", {v(from), v(to)})}),
+           {b.del("at", {v(truck), v(from)}), b.add("at", {v(truck), v(to)})});
+  b.init("at", {"t", "a"});
+  b.init("at", {"t", "b"});
+  b.init("road", {"b", "c"});
+  b.goal(b.atom("at", {b.obj("t"), b.obj("c")}));
+  GroundStatistics stats;
+  const GroundTask t = ground(b.build(), &stats);
+  EXPECT_EQ(fact_names(t), (Names{"(at t b)", "(at t c)"}));
+  EXPECT_EQ(stats.facts_constant, 1u);
+  EXPECT_TRUE(t.mutex_groups.empty());
+}
+
 TEST(Grounder, UnreachableGoalGivesAnUnsolvableTask) {
   TaskBuilder b = road_task();
   b.goal(b.atom("at", {b.obj("t2"), b.obj("c")}));
