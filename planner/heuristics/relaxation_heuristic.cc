@@ -10,12 +10,19 @@ RelaxationExploration::RelaxationExploration(const GroundTask& task, CostType co
       props_(relaxed_.num_props()),
       op_state_(relaxed_.ops().size()),
       is_goal_(relaxed_.num_props(), 0) {
+  // With Fast Downward's orders, its simplification too: they decide the same ties.
+  const std::vector<char> dominated =
+      order.fast_downward ? dominated_effects(relaxed_) : std::vector<char>{};
   effect_offsets_.push_back(0);
   for (const RelaxedOperator& op : relaxed_.ops()) {
     initial_sum_state_.push_back({op.num_pre(), op.cost});
     initial_max_state_.push_back({op.num_pre(), 0});
     op_cost_.push_back(op.cost);
-    effects_.insert(effects_.end(), relaxed_.eff_begin(op), relaxed_.eff_end(op));
+    for (int k = op.eff_begin; k < op.eff_end; ++k) {
+      if (dominated.empty() || !dominated[k]) {
+        effects_.push_back(relaxed_.eff_begin(op)[k - op.eff_begin]);
+      }
+    }
     effect_offsets_.push_back(static_cast<int>(effects_.size()));
   }
   for (PropId g : relaxed_.goal()) {

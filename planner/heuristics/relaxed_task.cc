@@ -1,7 +1,10 @@
 #include "planner/heuristics/relaxed_task.h"
 
+#include <boost/container_hash/hash.hpp>
+
 #include <algorithm>
 #include <bit>
+#include <unordered_map>
 
 
 namespace fleetplan::planner {
@@ -281,6 +284,68 @@ void RelaxedTask::add_op(std::vector<PropId> pre, std::vector<PropId> eff, int c
   r.op = op;
   r.is_conditional = conditional;
   ops_.push_back(r);
+}
+
+}  // namespace fleetplan::planner
+
+namespace fleetplan::planner {
+
+std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
+  constexpr int kMaxPreconditionsToTest = 5;
+  const auto& ops = relaxed.ops();
+  std::size_t num_effects = 0;
+  std::vector<int> achievers(relaxed.num_props(), 0);
+  for (const RelaxedOperator& op : ops) {
+    num_effects = std::max(num_effects, static_cast<std::size_t>(op.eff_end));
+    for (const PropId* e = relaxed.eff_begin(op); e != relaxed.eff_end(op); ++e) ++achievers[*e];
+  }
+  std::vector<char> dominated(num_effects, 0);
+  // Key: the effect, then the sorted precondition. Value: (cost, index of the effect entry),
+  // the least one per key; only effects with several achievers can be dominated.
+  using Key = std::vector<PropId>;
+  std::unordered_map<Key, std::pair<int, int>, boost::hash<Key>> best;
+  Key key;
+  const auto make_key = [&](PropId effect, const PropId* begin, const PropId* end) {
+    key.assign(1, effect);
+    key.insert(key.end(), begin, end);
+  };
+  for (const RelaxedOperator& op : ops) {
+    for (int k = op.eff_begin; k < op.eff_end; ++k) {
+      const PropId e = relaxed.eff_begin(op)[k - op.eff_begin];
+      if (achievers[e] < 2) continue;
+      make_key(e, relaxed.pre_begin(op), relaxed.pre_end(op));
+      const std::pair<int, int> value{op.cost, k};
+      auto [it, inserted] = best.try_emplace(key, value);
+      if (!inserted && value < it->second) it->second = value;
+    }
+  }
+  Key subset;
+  for (const RelaxedOperator& op : ops) {
+    const int n = op.num_pre();
+    const PropId* pre = relaxed.pre_begin(op);
+    for (int k = op.eff_begin; k < op.eff_end; ++k) {
+      const PropId e = relaxed.eff_begin(op)[k - op.eff_begin];
+      if (achievers[e] < 2) continue;
+      make_key(e, pre, relaxed.pre_end(op));
+      if (best.find(key)->second.second != k) {
+        dominated[k] = 1;
+        continue;
+      }
+      if (n > kMaxPreconditionsToTest) continue;
+      for (unsigned mask = 0; mask + 1 < (1u << n); ++mask) {
+        subset.assign(1, e);
+        for (int i = 0; i < n; ++i) {
+          if (mask & (1u << i)) subset.push_back(pre[i]);
+        }
+        const auto it = best.find(subset);
+        if (it != best.end() && it->second.first <= op.cost) {
+          dominated[k] = 1;
+          break;
+        }
+      }
+    }
+  }
+  return dominated;
 }
 
 }  // namespace fleetplan::planner

@@ -117,4 +117,16 @@ class RelaxedTask {
   bool sort_state_props_ = false;
 };
 
+// Fast Downward's simplification of its relaxation heuristics' unary operators (one per operator
+// and effect): an effect of a relaxed operator is dominated when another relaxed operator adds
+// the same proposition for no more cost from a subset of its precondition (a strict subset, or
+// the same precondition and a cheaper cost or an earlier place in the order of operators). A
+// dominated effect never makes a proposition cheaper, so h^add and h^max are unchanged without
+// it; but it never becomes a supporter either, which decides h^FF's relaxed plan when achievers
+// tie (parcprinter: a sheet leaves the merger by the move that keeps its side up, not by the
+// one that turns it over as well). As there, strict subsets are tried only for preconditions of
+// at most five propositions. Returns a flag per entry of the effect arrays (indexed by
+// RelaxedOperator::eff_begin onwards).
+std::vector<char> dominated_effects(const RelaxedTask& relaxed);
+
 }  // namespace fleetplan::planner

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "planner/heuristics/relaxation_heuristic.h"
@@ -58,6 +59,51 @@ TEST(RelaxationExploration, RepeatedExplorationsAreIndependent) {
   EXPECT_EQ(reused.explore(StateView(init), Combine::kSum, true), first);
   RelaxationExploration fresh(task, CostType::kOne);
   EXPECT_EQ(fresh.explore(StateView(init), Combine::kSum, false), first);
+}
+
+// Fast Downward's simplification: an achiever of a proposition is dropped when another one adds
+// it for no more cost from a subset of its precondition. parcprinter's merger: a sheet leaves it
+// either turned over or with the same side up; the second needs less and so supports the exit,
+// although "merge" comes first in the order of names.
+TEST(RelaxationExploration, DominatedEffectsNeverSupport) {
+  testing::TaskBuilder b;
+  const FactId ramp = b.fact("at-ramp"), up = b.fact("face-up"), down = b.fact("face-down"),
+               exit = b.fact("at-exit");
+  b.op("merge", {ramp, up}, {exit, down}, {ramp, up});
+  const OperatorId keep = b.op("merge-keep", {ramp}, {exit}, {ramp});
+  b.op("merge-twin", {ramp}, {exit}, {ramp});  // keep's duplicate, later by name
+  b.op("lift", {}, {exit}, {}, 5);  // needs less, but costs more
+  b.set_action_costs(true);
+  b.init({ramp, up});
+  b.goal({exit});
+  const GroundTask task = b.build();
+
+  const RelaxedTask relaxed(task, CostType::kNormal);
+  const std::vector<char> dominated = dominated_effects(relaxed);
+  std::vector<std::string> kept, dropped;
+  for (const RelaxedOperator& op : relaxed.ops()) {
+    for (int k = op.eff_begin; k < op.eff_end; ++k) {
+      const std::string entry =
+          task.operators[op.op].name + " " + task.facts[relaxed.eff_begin(op)[k - op.eff_begin]].name;
+      (dominated[k] ? dropped : kept).push_back(entry);
+    }
+  }
+  EXPECT_EQ(kept, (std::vector<std::string>{"(lift) (at-exit)", "(merge) (face-down)",
+                                            "(merge-keep) (at-exit)"}));
+  EXPECT_EQ(dropped,
+            (std::vector<std::string>{"(merge) (at-exit)", "(merge-twin) (at-exit)"}));
+
+  std::vector<StateWord> words(1, 0);
+  for (FactId f : task.initial_state) set_bit(words, f);
+  const StateView state(words);
+  RelaxationExploration exploration(task, CostType::kNormal);
+  EXPECT_EQ(exploration.explore(state, Combine::kSum), 1);
+  EXPECT_EQ(relaxed.ops()[exploration.supporter(exit)].op, keep);
+  EXPECT_EQ(exploration.prop_cost(down), 1);  // merge still fires for its other effect
+  FFHeuristic ff(task, CostType::kNormal);
+  std::vector<OperatorId> preferred;
+  EXPECT_EQ(ff.compute(state, 0, &preferred), 1);
+  EXPECT_EQ(preferred, std::vector<OperatorId>{keep});
 }
 
 }  // namespace
