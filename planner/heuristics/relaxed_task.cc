@@ -1,9 +1,9 @@
 #include "planner/heuristics/relaxed_task.h"
 
-#include <boost/container_hash/hash.hpp>
-
 #include <algorithm>
 #include <bit>
+#include <cstdint>
+#include <optional>
 #include <unordered_map>
 
 
@@ -290,6 +290,19 @@ void RelaxedTask::add_op(std::vector<PropId> pre, std::vector<PropId> eff, int c
 
 namespace fleetplan::planner {
 
+namespace {
+
+// 64-bit keys for (effect, precondition set): a sum of per-proposition hashes, so that a subset's
+// key is the sum over its members, whatever their order. A hit is verified before it counts.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
 std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
   constexpr int kMaxPreconditionsToTest = 5;
   const auto& ops = relaxed.ops();
@@ -300,45 +313,69 @@ std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
     for (const PropId* e = relaxed.eff_begin(op); e != relaxed.eff_end(op); ++e) ++achievers[*e];
   }
   std::vector<char> dominated(num_effects, 0);
-  // Key: the effect, then the sorted precondition. Value: (cost, index of the effect entry),
-  // the least one per key; only effects with several achievers can be dominated.
-  using Key = std::vector<PropId>;
-  std::unordered_map<Key, std::pair<int, int>, boost::hash<Key>> best;
-  Key key;
-  const auto make_key = [&](PropId effect, const PropId* begin, const PropId* end) {
-    key.assign(1, effect);
-    key.insert(key.end(), begin, end);
-  };
-  for (const RelaxedOperator& op : ops) {
+  const auto effect_key = [](PropId e) { return mix(2 * static_cast<std::uint64_t>(e)); };
+  const auto prop_key = [](PropId p) { return mix(2 * static_cast<std::uint64_t>(p) + 1); };
+  // Only effects with several achievers can be dominated. Per key the least (cost, effect entry);
+  // `op_of` maps an effect entry back to its operator, to verify a hit.
+  std::unordered_map<std::uint64_t, std::pair<int, int>> best;
+  std::vector<int> op_of(num_effects, -1);
+  for (int i = 0; i < static_cast<int>(ops.size()); ++i) {
+    const RelaxedOperator& op = ops[i];
+    std::uint64_t pre_key = 0;
+    for (const PropId* q = relaxed.pre_begin(op); q != relaxed.pre_end(op); ++q) {
+      pre_key += prop_key(*q);
+    }
     for (int k = op.eff_begin; k < op.eff_end; ++k) {
       const PropId e = relaxed.eff_begin(op)[k - op.eff_begin];
       if (achievers[e] < 2) continue;
-      make_key(e, relaxed.pre_begin(op), relaxed.pre_end(op));
+      op_of[k] = i;
       const std::pair<int, int> value{op.cost, k};
-      auto [it, inserted] = best.try_emplace(key, value);
+      auto [it, inserted] = best.try_emplace(effect_key(e) + pre_key, value);
       if (!inserted && value < it->second) it->second = value;
     }
   }
-  Key subset;
+  // Is effect entry `entry` an achiever of `e` whose precondition is that of `op` (restricted to
+  // the positions in `mask`, when given)?
+  const auto same = [&](int entry, PropId e, const RelaxedOperator& op,
+                        std::optional<unsigned> mask) {
+    const RelaxedOperator& other = ops[op_of[entry]];
+    if (relaxed.eff_begin(other)[entry - other.eff_begin] != e) return false;
+    const PropId* q = relaxed.pre_begin(other);
+    const PropId* pre = relaxed.pre_begin(op);
+    for (int i = 0; i < op.num_pre(); ++i) {
+      if (mask && !(*mask & (1u << i))) continue;
+      if (q == relaxed.pre_end(other) || *q != pre[i]) return false;
+      ++q;
+    }
+    return q == relaxed.pre_end(other);
+  };
+  std::uint64_t subset_keys[1u << kMaxPreconditionsToTest];
   for (const RelaxedOperator& op : ops) {
     const int n = op.num_pre();
     const PropId* pre = relaxed.pre_begin(op);
+    const unsigned all = n <= kMaxPreconditionsToTest ? (1u << n) - 1 : 0;
+    if (n <= kMaxPreconditionsToTest) {
+      subset_keys[0] = 0;
+      for (unsigned mask = 1; mask <= all; ++mask) {
+        const int low = std::countr_zero(mask);
+        subset_keys[mask] = subset_keys[mask & (mask - 1)] + prop_key(pre[low]);
+      }
+    }
+    std::uint64_t pre_key = 0;
+    for (int i = 0; i < n; ++i) pre_key += prop_key(pre[i]);
     for (int k = op.eff_begin; k < op.eff_end; ++k) {
       const PropId e = relaxed.eff_begin(op)[k - op.eff_begin];
       if (achievers[e] < 2) continue;
-      make_key(e, pre, relaxed.pre_end(op));
-      if (best.find(key)->second.second != k) {
+      // The same precondition: the least (cost, entry) wins.
+      const auto own = best.find(effect_key(e) + pre_key);
+      if (own->second.second != k && same(own->second.second, e, op, std::nullopt)) {
         dominated[k] = 1;
         continue;
       }
       if (n > kMaxPreconditionsToTest) continue;
-      for (unsigned mask = 0; mask + 1 < (1u << n); ++mask) {
-        subset.assign(1, e);
-        for (int i = 0; i < n; ++i) {
-          if (mask & (1u << i)) subset.push_back(pre[i]);
-        }
-        const auto it = best.find(subset);
-        if (it != best.end() && it->second.first <= op.cost) {
+      for (unsigned mask = 0; mask < all; ++mask) {
+        const auto it = best.find(effect_key(e) + subset_keys[mask]);
+        if (it != best.end() && it->second.first <= op.cost && same(it->second.second, e, op, mask)) {
           dominated[k] = 1;
           break;
         }
