@@ -307,22 +307,28 @@ class Synthesizer {
     return false;
   }
 
-  // Each delete effect that would balance `add` if its predicate were part of the invariant
-  // gives one larger candidate per way of binding the parameters to its arguments.
+  // Each delete effect that balances `add` in the invariant extended by its predicate gives one
+  // larger candidate per way of binding the parameters to its arguments. Whether it balances is
+  // asked of the larger candidate, not of `inv`: the new part may be what rules out a binding
+  // (in Peg Solitaire, {(free ?0)} refined by (not (occupied ?from)): the add (occupied ?to)
+  // only fails to undo that delete because (occupied ?from) and (free ?to), both required, are
+  // one instance of {(free ?0) (occupied ?0)} when ?from = ?to).
   void refine(const Invariant& inv, const NormalAction& action, const CoveredAdd& add) {
     const int k = inv.num_parameters;
     for (const auto& d : action.effects) {
       if (!d.negated || !fluent(d.predicate) || part_of(inv, d.predicate)) continue;
       const int arity = static_cast<int>(d.args.size());
-      if (arity < k || arity > k + 1 || !can_balance(inv, action, *add.effect, d)) continue;
+      if (arity < k || arity > k + 1) continue;
       std::vector<int> order(k, -1);
       std::vector<char> used(arity, 0);
-      bind(inv, d, add.parameters, 0, order, used);
+      bind(inv, action, add, d, 0, order, used);
     }
   }
 
-  void bind(const Invariant& inv, const NormalEffect& d, const std::vector<Term>& values,
-            std::size_t i, std::vector<int>& order, std::vector<char>& used) {
+  void bind(const Invariant& inv, const NormalAction& action, const CoveredAdd& add,
+            const NormalEffect& d, std::size_t i, std::vector<int>& order,
+            std::vector<char>& used) {
+    const std::vector<Term>& values = add.parameters;
     if (i == values.size()) {
       InvariantPart part{d.predicate, order, -1};
       for (std::size_t j = 0; j < used.size(); ++j) {
@@ -330,14 +336,14 @@ class Synthesizer {
       }
       Invariant larger = inv;
       larger.parts.push_back(std::move(part));
-      push(std::move(larger));
+      if (can_balance(larger, action, *add.effect, d)) push(std::move(larger));
       return;
     }
     for (std::size_t j = 0; j < d.args.size(); ++j) {
       if (used[j] || !(d.args[j] == values[i])) continue;
       used[j] = 1;
       order[i] = static_cast<int>(j);
-      bind(inv, d, values, i + 1, order, used);
+      bind(inv, action, add, d, i + 1, order, used);
       used[j] = 0;
     }
   }

@@ -1,6 +1,6 @@
 // Invariant synthesis (planner/ground/invariants.h) and mutex groups (mutex_groups.h) on
 // hand-made tasks whose invariants are worked out by hand: Blocksworld, a logistics-like task,
-// and tasks where no invariant with a counted position holds.
+// Peg Solitaire, and tasks where no invariant with a counted position holds.
 #include "planner/ground/invariants.h"
 
 #include <gtest/gtest.h>
@@ -172,6 +172,82 @@ TEST(Invariants, ADeleteThatAnAddUndoesDoesNotBalance) {
   const Names found = invariants_of(b.build());
   EXPECT_EQ(found.count("{(available *) (sent *)}"), 0u);
   EXPECT_EQ(found.count("{(available *)}"), 1u);  // send keeps it: the add re-adds a true atom
+}
+
+// Peg Solitaire's jump: a location is free or occupied, never both. {(free ?0)} is refined by
+// (not (occupied ?from)), which balances (free ?from) only if the add (occupied ?to) cannot undo
+// it, that is if ?to = ?from is ruled out - and it is only by the refined candidate itself, as
+// the jump requires both (occupied ?from) and (free ?to). The refinement must judge the delete
+// in the larger candidate, or {(occupied ?0) (free ?0)} is never generated.
+TaskBuilder pegsol_like() {
+  TaskBuilder b;
+  b.type("location");
+  b.objects("location", {"l1", "l2", "l3"});
+  b.predicate("in-line", {"location", "location", "location"});
+  b.predicate("occupied", {"location"});
+  b.predicate("free", {"location"});
+  auto from = b.var("?from", 0, "location"), over = b.var("?over", 1, "location"),
+       to = b.var("?to", 2, "location");
+  b.action("jump", {from, over, to},
+           conj({b.atom("in-line", {v(from), v(over), v(to)}), b.atom("occupied", {v(from)}),
+                 b.atom("occupied", {v(over)}), b.atom("free", {v(to)})}),
+           {b.del("occupied", {v(from)}), b.del("occupied", {v(over)}), b.del("free", {v(to)}),
+            b.add("free", {v(from)}), b.add("free", {v(over)}), b.add("occupied", {v(to)})});
+  b.init("in-line", {"l1", "l2", "l3"});
+  b.init("in-line", {"l3", "l2", "l1"});
+  b.init("occupied", {"l1"});
+  b.init("occupied", {"l2"});
+  b.init("free", {"l3"});
+  b.goal(conj({b.atom("occupied", {b.obj("l3")})}));
+  return b;
+}
+
+TEST(Invariants, PegSolitaireFreeOrOccupied) {
+  TaskBuilder b = pegsol_like();
+  const Names found = invariants_of(b.build());
+  EXPECT_EQ(found.count("{(occupied ?0) (free ?0)}"), 1u);
+  // The number of pegs never grows (vacuous here: two are on the board).
+  EXPECT_EQ(found.count("{(occupied *)}"), 1u);
+
+  GroundOptions all;
+  all.remove_irrelevant = false;
+  GroundStatistics stats;
+  const GroundTask task = ground(b.build(), &stats, all);
+  EXPECT_EQ(group_names(task, stats),
+            (std::vector<std::vector<std::string>>{{"(free l1)", "(occupied l1)"},
+                                                   {"(free l2)", "(occupied l2)"},
+                                                   {"(free l3)", "(occupied l3)"}}));
+  testing::PlanReplayer walker(task);
+  walker.check_mutex_groups(&stats.mutex_groups);
+  EXPECT_TRUE(walker.walk(20, 1).ok);
+}
+
+TEST(Invariants, PegSolitaireNearMisses) {
+  {
+    // A move that puts a peg on ?b and frees ?a without taking either away: (free l1) and
+    // (occupied l1) end up true together.
+    TaskBuilder b = pegsol_like();
+    auto a = b.var("?a", 0, "location"), c = b.var("?b", 1, "location");
+    b.action("conjure", {a, c}, conj({b.atom("occupied", {v(a)}), b.atom("free", {v(c)})}),
+             {b.add("free", {v(a)}), b.add("occupied", {v(c)})});
+    EXPECT_EQ(invariants_of(b.build()).count("{(occupied ?0) (free ?0)}"), 0u);
+    GroundOptions all;
+    all.remove_irrelevant = false;
+    GroundStatistics stats;
+    const GroundTask task = ground(b.build(), &stats, all);
+    EXPECT_TRUE(stats.mutex_groups.empty());
+  }
+  {
+    // A slide that does not require ?to to be free: with ?to = ?from the add (occupied ?to)
+    // wins over (not (occupied ?from)) and (free ?from) is added next to it. Nothing in the
+    // precondition rules that binding out, so the delete does not balance (free ?from).
+    TaskBuilder b = pegsol_like();
+    auto from = b.var("?from", 0, "location"), to = b.var("?to", 1, "location");
+    b.action("slide", {from, to}, b.atom("occupied", {v(from)}),
+             {b.del("occupied", {v(from)}), b.del("free", {v(to)}), b.add("free", {v(from)}),
+              b.add("occupied", {v(to)})});
+    EXPECT_EQ(invariants_of(b.build()).count("{(occupied ?0) (free ?0)}"), 0u);
+  }
 }
 
 TEST(Invariants, CandidateLimitKeepsWhatWasProved) {
