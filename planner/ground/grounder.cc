@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <optional>
+#include <utility>
 
 #include "planner/ground/constant_facts.h"
 #include "planner/ground/h2_pruning.h"
@@ -21,6 +24,41 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+using AtomKey = std::pair<int, std::vector<int>>;  // predicate, arguments
+
+std::vector<std::vector<AtomKey>> atoms_of(const GroundTask& task,
+                                           const std::vector<std::vector<FactId>>& groups) {
+  std::vector<std::vector<AtomKey>> out;
+  for (const auto& group : groups) {
+    out.emplace_back();
+    for (FactId f : group) out.back().emplace_back(task.facts[f].predicate, task.facts[f].args);
+  }
+  return out;
+}
+
+// The groups on the task's facts, without the atoms it no longer has; groups left with fewer
+// than two facts are dropped.
+std::vector<std::vector<FactId>> facts_of(const GroundTask& task,
+                                          const std::vector<std::vector<AtomKey>>& groups) {
+  std::map<AtomKey, FactId> id_of;
+  for (FactId f = 0; f < task.num_facts(); ++f) {
+    if (!task.facts[f].is_derived)
+      id_of.emplace(AtomKey(task.facts[f].predicate, task.facts[f].args), f);
+  }
+  std::vector<std::vector<FactId>> out;
+  for (const auto& atoms : groups) {
+    std::vector<FactId> group;
+    for (const auto& atom : atoms) {
+      if (const auto it = id_of.find(atom); it != id_of.end()) group.push_back(it->second);
+    }
+    if (group.size() < 2) continue;
+    std::sort(group.begin(), group.end());
+    out.push_back(std::move(group));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 }  // namespace
 
@@ -60,12 +98,10 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
     s.operators_dropped_mutex = remove_mutex_operators(result, groups).operators_removed;
     if (options.variable_relevance) variables = choose_variables(groups, result.num_facts());
   }
-  std::vector<Fact> constant_facts;
   if (options.remove_constant_facts) {
-    ConstantFactStatistics c = remove_constant_facts(result);
+    const ConstantFactStatistics c = remove_constant_facts(result);
     s.facts_constant = c.constant.size();
     s.operators_dropped_constant = c.operators_removed;
-    constant_facts = std::move(c.constant);
   }
   if (options.h2_pruning) s.operators_dropped_h2 = remove_h2_unreachable(result).operators_removed;
   if (options.remove_irrelevant) {
@@ -76,11 +112,16 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
     s.operators_dropped_irrelevant = r.operators_removed;
     s.axioms_dropped_irrelevant = r.axioms_removed;
   }
+  // Fact ids change in compact(): carry the groups over by atom rather than instantiating the
+  // invariants again on the final facts. An instance is only a mutex when at most one of all
+  // its atoms is true initially, and pruning may have removed one of two that are (in
+  // optical-telegraphs, {(queue-tail ?0 *) (advance-head ?0) (settled ?0) (queue-tail-msg ?0 *)}
+  // has (queue-tail q qs-0) and (settled q); without the irrelevant (queue-tail q qs-0) the rest
+  // would pass, yet (settled q) and (queue-tail-msg q m) are true together after a write).
+  // A group restricted to the facts that are left is still a mutex.
+  const std::vector<std::vector<AtomKey>> group_atoms = atoms_of(result, groups);
   compact(result);
-  // Fact ids changed: instantiate the groups again on the final facts.
-  if (options.mutex_pruning) {
-    s.mutex_groups = instantiate_mutex_groups(invariants, result, constant_facts);
-  }
+  if (options.mutex_pruning) s.mutex_groups = facts_of(result, group_atoms);
   result.mutex_groups = s.mutex_groups;
   s.ground_seconds = seconds_since(t1);
 
@@ -98,8 +139,7 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
       s.reachable_actions, result.num_operators(), s.operators_dropped_contradictory,
       s.operators_dropped_noop, s.operators_dropped_duplicate, s.operators_dropped_mutex,
       s.operators_dropped_constant, s.operators_dropped_irrelevant, result.num_facts(),
-      s.facts_constant, result.axioms.size(), s.normalize_seconds,
-      s.ground_seconds);
+      s.facts_constant, result.axioms.size(), s.normalize_seconds, s.ground_seconds);
   return result;
 }
 

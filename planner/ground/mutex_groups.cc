@@ -8,8 +8,7 @@
 namespace fleetplan::planner {
 
 std::vector<std::vector<FactId>> instantiate_mutex_groups(const std::vector<Invariant>& invariants,
-                                                          const GroundTask& task,
-                                                          const std::vector<Fact>& also_true) {
+                                                          const GroundTask& task) {
   std::vector<char> initially_true(task.facts.size(), 0);
   for (FactId f : task.initial_state) initially_true[f] = 1;
 
@@ -20,31 +19,23 @@ std::vector<std::vector<FactId>> instantiate_mutex_groups(const std::vector<Inva
     if (fact.predicate >= 0 && !fact.is_derived) facts_of[fact.predicate].push_back(f);
   }
 
-  const auto instance_of = [](const InvariantPart& part, const Fact& fact) {
-    std::vector<int> key;
-    key.reserve(part.order.size());
-    for (int position : part.order) key.push_back(fact.args[position]);
-    return key;
-  };
   std::vector<std::vector<FactId>> groups;
   for (const auto& inv : invariants) {
     std::map<std::vector<int>, std::vector<FactId>> by_instance;
-    std::map<std::vector<int>, int> true_elsewhere;
     for (const auto& part : inv.parts) {
-      for (const Fact& fact : also_true) {
-        if (fact.predicate == part.predicate) ++true_elsewhere[instance_of(part, fact)];
-      }
       const auto it = facts_of.find(part.predicate);
       if (it == facts_of.end()) continue;
-      for (FactId f : it->second) by_instance[instance_of(part, task.facts[f])].push_back(f);
+      for (FactId f : it->second) {
+        std::vector<int> key;
+        key.reserve(part.order.size());
+        for (int position : part.order) key.push_back(task.facts[f].args[position]);
+        by_instance[std::move(key)].push_back(f);
+      }
     }
     for (auto& [key, facts] : by_instance) {
       if (facts.size() < 2) continue;
-      const auto elsewhere = true_elsewhere.find(key);
-      const auto true_now =
-          std::count_if(facts.begin(), facts.end(),
-                        [&](FactId f) { return initially_true[f] != 0; }) +
-          (elsewhere == true_elsewhere.end() ? 0 : elsewhere->second);
+      const auto true_now = std::count_if(facts.begin(), facts.end(),
+                                          [&](FactId f) { return initially_true[f] != 0; });
       if (true_now != 1) continue;
       std::sort(facts.begin(), facts.end());
       groups.push_back(std::move(facts));

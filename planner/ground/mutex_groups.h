@@ -17,12 +17,8 @@
 namespace fleetplan::planner {
 
 // Groups of at least two facts, each sorted; facts of derived predicates are never in a group.
-// `also_true`: facts true in the initial state that the task no longer has (constant facts,
-// constant_facts.h); they count towards a group's initially true facts, as in Fast Downward,
-// which checks the initial state before it simplifies the task.
 std::vector<std::vector<FactId>> instantiate_mutex_groups(const std::vector<Invariant>& invariants,
-                                                          const GroundTask& task,
-                                                          const std::vector<Fact>& also_true = {});
+                                                          const GroundTask& task);
 
 // Fast Downward's choice of finite-domain variables: greedily the group with the most facts not
 // yet covered, until no group covers two new facts; each chosen group loses the facts that
