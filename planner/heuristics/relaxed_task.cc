@@ -6,12 +6,20 @@
 #include <optional>
 #include <unordered_map>
 
-
 namespace fleetplan::planner {
 
 namespace {
 constexpr std::size_t kMaxNegatedConjuncts = 64;
+
+// 64-bit keys for (effect, precondition set): a sum of per-proposition hashes, so that a subset's
+// key is the sum over its members, whatever their order. A hit is verified before it counts.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
 }
+}  // namespace
 
 void RelaxedTask::build_negated_axioms(const GroundTask& task) {
   negation_.assign(task.num_facts(), -1);
@@ -286,23 +294,6 @@ void RelaxedTask::add_op(std::vector<PropId> pre, std::vector<PropId> eff, int c
   ops_.push_back(r);
 }
 
-}  // namespace fleetplan::planner
-
-namespace fleetplan::planner {
-
-namespace {
-
-// 64-bit keys for (effect, precondition set): a sum of per-proposition hashes, so that a subset's
-// key is the sum over its members, whatever their order. A hit is verified before it counts.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
-
 std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
   constexpr int kMaxPreconditionsToTest = 5;
   const auto& ops = relaxed.ops();
@@ -375,7 +366,8 @@ std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
       if (n > kMaxPreconditionsToTest) continue;
       for (unsigned mask = 0; mask < all; ++mask) {
         const auto it = best.find(effect_key(e) + subset_keys[mask]);
-        if (it != best.end() && it->second.first <= op.cost && same(it->second.second, e, op, mask)) {
+        if (it != best.end() && it->second.first <= op.cost &&
+            same(it->second.second, e, op, mask)) {
           dominated[k] = 1;
           break;
         }

@@ -83,8 +83,8 @@ TEST(RelaxationExploration, DominatedEffectsNeverSupport) {
   std::vector<std::string> kept, dropped;
   for (const RelaxedOperator& op : relaxed.ops()) {
     for (int k = op.eff_begin; k < op.eff_end; ++k) {
-      const std::string entry =
-          task.operators[op.op].name + " " + task.facts[relaxed.eff_begin(op)[k - op.eff_begin]].name;
+      const FactId fact = relaxed.eff_begin(op)[k - op.eff_begin];
+      const std::string entry = task.operators[op.op].name + " " + task.facts[fact].name;
       (dominated[k] ? dropped : kept).push_back(entry);
     }
   }
