@@ -35,10 +35,8 @@ ConstantFactStatistics remove_constant_facts(GroundTask& task) {
     }
   }
   for (FactId f : task.goal.neg) constant[f] = 0;
-  for (FactId f = 0; f < task.num_facts(); ++f) {
-    if (constant[f]) stats.constant.push_back(task.facts[f]);
-  }
-  if (stats.constant.empty()) return stats;
+  stats.facts = static_cast<std::size_t>(std::count(constant.begin(), constant.end(), 1));
+  if (stats.facts == 0) return stats;
 
   const std::size_t operators_before = task.operators.size();
   std::erase_if(task.operators, [&](GroundOperator& op) {

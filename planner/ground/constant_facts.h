@@ -14,14 +14,13 @@
 #pragma once
 
 #include <cstddef>
-#include <vector>
 
 #include "planner/ground_task.h"
 
 namespace fleetplan::planner {
 
 struct ConstantFactStatistics {
-  std::vector<Fact> constant;  // the facts found constant
+  std::size_t facts = 0;  // facts found constant
   std::size_t operators_removed = 0;
   std::size_t axioms_removed = 0;
 };

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <optional>
 #include <utility>
 
@@ -25,32 +24,15 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-using AtomKey = std::pair<int, std::vector<int>>;  // predicate, arguments
-
-std::vector<std::vector<AtomKey>> atoms_of(const GroundTask& task,
-                                           const std::vector<std::vector<FactId>>& groups) {
-  std::vector<std::vector<AtomKey>> out;
-  for (const auto& group : groups) {
-    out.emplace_back();
-    for (FactId f : group) out.back().emplace_back(task.facts[f].predicate, task.facts[f].args);
-  }
-  return out;
-}
-
-// The groups on the task's facts, without the atoms it no longer has; groups left with fewer
+// The groups on the renumbered facts, without the facts that are gone; groups left with fewer
 // than two facts are dropped.
-std::vector<std::vector<FactId>> facts_of(const GroundTask& task,
-                                          const std::vector<std::vector<AtomKey>>& groups) {
-  std::map<AtomKey, FactId> id_of;
-  for (FactId f = 0; f < task.num_facts(); ++f) {
-    if (!task.facts[f].is_derived)
-      id_of.emplace(AtomKey(task.facts[f].predicate, task.facts[f].args), f);
-  }
+std::vector<std::vector<FactId>> renumber_groups(const std::vector<std::vector<FactId>>& groups,
+                                                 const std::vector<FactId>& new_id) {
   std::vector<std::vector<FactId>> out;
-  for (const auto& atoms : groups) {
+  for (const auto& old_group : groups) {
     std::vector<FactId> group;
-    for (const auto& atom : atoms) {
-      if (const auto it = id_of.find(atom); it != id_of.end()) group.push_back(it->second);
+    for (FactId f : old_group) {
+      if (new_id[f] >= 0) group.push_back(new_id[f]);
     }
     if (group.size() < 2) continue;
     std::sort(group.begin(), group.end());
@@ -100,7 +82,7 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
   }
   if (options.remove_constant_facts) {
     const ConstantFactStatistics c = remove_constant_facts(result);
-    s.facts_constant = c.constant.size();
+    s.facts_constant = c.facts;
     s.operators_dropped_constant = c.operators_removed;
   }
   if (options.h2_pruning) s.operators_dropped_h2 = remove_h2_unreachable(result).operators_removed;
@@ -112,16 +94,15 @@ GroundTask ground(const LiftedTask& task, GroundStatistics* stats, const GroundO
     s.operators_dropped_irrelevant = r.operators_removed;
     s.axioms_dropped_irrelevant = r.axioms_removed;
   }
-  // Fact ids change in compact(): carry the groups over by atom rather than instantiating the
-  // invariants again on the final facts. An instance is only a mutex when at most one of all
+  // Fact ids change in compact(): carry the groups over rather than instantiating the invariants
+  // again on the final facts. An instance is only a mutex when at most one of all
   // its atoms is true initially, and pruning may have removed one of two that are (in
   // optical-telegraphs, {(queue-tail ?0 *) (advance-head ?0) (settled ?0) (queue-tail-msg ?0 *)}
   // has (queue-tail q qs-0) and (settled q); without the irrelevant (queue-tail q qs-0) the rest
   // would pass, yet (settled q) and (queue-tail-msg q m) are true together after a write).
   // A group restricted to the facts that are left is still a mutex.
-  const std::vector<std::vector<AtomKey>> group_atoms = atoms_of(result, groups);
-  compact(result);
-  if (options.mutex_pruning) s.mutex_groups = facts_of(result, group_atoms);
+  const std::vector<FactId> new_id = compact(result);
+  if (options.mutex_pruning) s.mutex_groups = renumber_groups(groups, new_id);
   result.mutex_groups = s.mutex_groups;
   s.ground_seconds = seconds_since(t1);
 

@@ -161,7 +161,7 @@ RelevanceStatistics remove_irrelevant(GroundTask& task, Relevance kind,
   return stats;
 }
 
-void compact(GroundTask& task) {
+std::vector<FactId> compact(GroundTask& task) {
   std::vector<bool> used(task.num_facts(), false);
   auto use = [&](const Condition& c) {
     for (FactId f : c.pos) used[f] = true;
@@ -236,6 +236,7 @@ void compact(GroundTask& task) {
                        std::tie(b.fact, b.is_add, b.condition.pos, b.condition.neg);
               });
   }
+  return new_id;
 }
 
 }  // namespace fleetplan::planner

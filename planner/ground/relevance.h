@@ -40,7 +40,8 @@ RelevanceStatistics remove_irrelevant(GroundTask& task, Relevance kind = Relevan
                                       const std::vector<std::vector<FactId>>* variables = nullptr);
 
 // Drops facts no operator, axiom or goal mentions, sorts the rest by (predicate, arguments)
-// and renumbers everything; sorts operators by schema and arguments.
-void compact(GroundTask& task);
+// and renumbers everything; sorts operators by schema and arguments. Returns each old fact's new
+// id, -1 for a dropped fact.
+std::vector<FactId> compact(GroundTask& task);
 
 }  // namespace fleetplan::planner

@@ -298,11 +298,10 @@ std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
   constexpr int kMaxPreconditionsToTest = 5;
   const auto& ops = relaxed.ops();
   std::size_t num_effects = 0;
-  std::vector<int> achievers(relaxed.num_props(), 0);
   for (const RelaxedOperator& op : ops) {
     num_effects = std::max(num_effects, static_cast<std::size_t>(op.eff_end));
-    for (const PropId* e = relaxed.eff_begin(op); e != relaxed.eff_end(op); ++e) ++achievers[*e];
   }
+  const auto several_achievers = [&](PropId e) { return relaxed.achievers(e).size() > 1; };
   std::vector<char> dominated(num_effects, 0);
   const auto effect_key = [](PropId e) { return mix(2 * static_cast<std::uint64_t>(e)); };
   const auto prop_key = [](PropId p) { return mix(2 * static_cast<std::uint64_t>(p) + 1); };
@@ -318,7 +317,7 @@ std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
     }
     for (int k = op.eff_begin; k < op.eff_end; ++k) {
       const PropId e = relaxed.eff_begin(op)[k - op.eff_begin];
-      if (achievers[e] < 2) continue;
+      if (!several_achievers(e)) continue;
       op_of[k] = i;
       const std::pair<int, int> value{op.cost, k};
       auto [it, inserted] = best.try_emplace(effect_key(e) + pre_key, value);
@@ -356,7 +355,7 @@ std::vector<char> dominated_effects(const RelaxedTask& relaxed) {
     for (int i = 0; i < n; ++i) pre_key += prop_key(pre[i]);
     for (int k = op.eff_begin; k < op.eff_end; ++k) {
       const PropId e = relaxed.eff_begin(op)[k - op.eff_begin];
-      if (achievers[e] < 2) continue;
+      if (!several_achievers(e)) continue;
       // The same precondition: the least (cost, entry) wins.
       const auto own = best.find(effect_key(e) + pre_key);
       if (own->second.second != k && same(own->second.second, e, op, std::nullopt)) {
