@@ -25,6 +25,11 @@ void AxiomEvaluator::evaluate(std::span<StateWord> bits) {
   for (std::size_t layer = 0; layer + 1 < layer_begin_.size(); ++layer) {
     const int begin = layer_begin_[layer], end = layer_begin_[layer + 1];
     queue_.clear();
+    // Count first, fire afterwards. Every fact of this layer is false while the counts are
+    // taken, and each one that becomes true later is queued exactly once, and then counted
+    // down in its consumers. Firing during the count would count a fact derived by an earlier
+    // axiom twice in a later one - once here, once from the queue - and fire that axiom with
+    // a body fact still missing.
     for (int i = begin; i < end; ++i) {
       const GroundAxiom& ax = axioms_[i];
       bool blocked = false;
@@ -36,9 +41,11 @@ void AxiomEvaluator::evaluate(std::span<StateWord> bits) {
       int missing = 0;
       for (FactId f : ax.body.pos) missing += view.test(f) ? 0 : 1;
       unsatisfied_[i] = missing;
-      if (missing == 0 && !view.test(ax.head)) {
-        set_bit(bits, ax.head);
-        queue_.push_back(ax.head);
+    }
+    for (int i = begin; i < end; ++i) {
+      if (unsatisfied_[i] == 0 && !view.test(axioms_[i].head)) {
+        set_bit(bits, axioms_[i].head);
+        queue_.push_back(axioms_[i].head);
       }
     }
     while (!queue_.empty()) {

@@ -121,5 +121,32 @@ TEST(AxiomEvaluator, StratifiedLayersWithNegation) {
   EXPECT_TRUE(model.is_goal(StateView(next)));
 }
 
+// An axiom counted after a fact of its own layer was derived: u :- closed, s (s derived first,
+// by an earlier axiom). Counting and firing in one pass counted s twice - once when u's body was
+// counted, once when s left the queue - so u fired with `closed` false. psr-middle p02 was then
+// "proved unsolvable": the breakers stayed affected after (wait) opened them.
+TEST(AxiomEvaluator, ABodyFactDerivedEarlierInTheLayerIsCountedOnce) {
+  TaskBuilder b;
+  const FactId closed = b.fact("closed"), fed = b.fact("fed"), s = b.fact("s", true),
+               u = b.fact("u", true), affected = b.fact("affected", true);
+  b.axiom(s, {fed}, {}, 0);        // fires while the layer's counts are taken
+  b.axiom(u, {closed, s}, {}, 0);  // counted after s is already true
+  b.axiom(affected, {u}, {}, 0);
+  b.op("open", {closed}, {}, {closed});
+  b.init({closed, fed});
+  b.goal({fed});
+  const GroundTask task = b.build();
+  StateModel model(task);
+  const auto init = model.initial_state();
+  EXPECT_TRUE(StateView(init).test(s));
+  EXPECT_TRUE(StateView(init).test(u));
+  EXPECT_TRUE(StateView(init).test(affected));
+  std::vector<StateWord> next(model.words_per_state());
+  model.apply(StateView(init), 0, next);  // open: closed false, so u and affected false
+  EXPECT_TRUE(StateView(next).test(s));
+  EXPECT_FALSE(StateView(next).test(u));
+  EXPECT_FALSE(StateView(next).test(affected));
+}
+
 }  // namespace
 }  // namespace fleetplan::planner

@@ -1,6 +1,7 @@
 // The small triples copied into domains/ and problems/ validate without ../shared: STRIPS
 // (blocks, gripper), conditional and universal effects (miconic-fulladl), action costs
-// (elevators-sat08-strips) and derived predicates (optical-telegraphs).
+// (elevators-sat08-strips), derived predicates (optical-telegraphs), and recursive derived
+// predicates under negation with derived effect conditions (power-restore, psr-middle).
 #include <gtest/gtest.h>
 
 #include "tests/planner/validate/corpus_check.h"
@@ -34,13 +35,13 @@ std::string test_name(const ::testing::TestParamInfo<Triple>& param) {
   return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(Repo, LocalPlans,
-                         ::testing::Values(Triple{"blocks", "probBLOCKS-4-1"},
-                                           Triple{"gripper", "prob01"},
-                                           Triple{"miconic-fulladl", "f5-0"},
-                                           Triple{"elevators-sat08-strips", "p01"},
-                                           Triple{"optical-telegraphs", "p01-opt2"}),
-                         test_name);
+INSTANTIATE_TEST_SUITE_P(
+    Repo, LocalPlans,
+    ::testing::Values(Triple{"blocks", "probBLOCKS-4-1"}, Triple{"gripper", "prob01"},
+                      Triple{"miconic-fulladl", "f5-0"}, Triple{"elevators-sat08-strips", "p01"},
+                      Triple{"optical-telegraphs", "p01-opt2"}, Triple{"power-restore", "chain"},
+                      Triple{"psr-middle", "p22-s74-n5-l4-f50"}),
+    test_name);
 
 }  // namespace
 }  // namespace fleetplan::planner::testing
