@@ -59,7 +59,7 @@ std::vector<int> compute_strata(const LiftedTask& task) {
   return stratum;
 }
 
-AxiomEvaluator::AxiomEvaluator(const LiftedTask& task, FormulaEvaluator& eval)
+LiftedAxiomEvaluator::LiftedAxiomEvaluator(const LiftedTask& task, FormulaEvaluator& eval)
     : task_(task), eval_(eval), binding_(eval.max_slots(), -1) {
   const std::vector<int> stratum = compute_strata(task);
   conjuncts_.resize(task.axioms.size());
@@ -75,7 +75,7 @@ AxiomEvaluator::AxiomEvaluator(const LiftedTask& task, FormulaEvaluator& eval)
                     by_stratum_.end());
 }
 
-void AxiomEvaluator::extend(AtomSet& state) {
+void LiftedAxiomEvaluator::extend(AtomSet& state) {
   for (const auto& axioms : by_stratum_) {
     for (bool added = true; added;) {
       added = false;

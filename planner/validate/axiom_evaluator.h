@@ -20,9 +20,9 @@ namespace fleetplan::planner {
 // when a derived predicate depends negatively on itself through any chain.
 std::vector<int> compute_strata(const LiftedTask& task);
 
-class AxiomEvaluator {
+class LiftedAxiomEvaluator {
  public:
-  AxiomEvaluator(const LiftedTask& task, FormulaEvaluator& eval);
+  LiftedAxiomEvaluator(const LiftedTask& task, FormulaEvaluator& eval);
 
   // Adds every derived atom that holds in `state` (which must hold no derived atoms yet).
   void extend(AtomSet& state);
@@ -52,7 +52,7 @@ class AxiomStateView {
 
  private:
   bool has_axioms_;
-  AxiomEvaluator axioms_;
+  LiftedAxiomEvaluator axioms_;
   AtomSet full_;
 };
 

@@ -79,6 +79,22 @@ std::unordered_map<std::string, int> index_by_name(const std::vector<T>& items) 
 
 }  // namespace
 
+void apply_action(const Action& action, std::vector<int>& binding, const AtomSet& current,
+                  FormulaEvaluator& eval, AtomSet& state) {
+  // Every effect condition sees the state before the step; the sets apply afterwards.
+  std::vector<GroundAtom> adds, deletes;
+  for (const Effect& effect : action.effects) {
+    eval.search(effect.variables, {}, binding, current, [&] {
+      if (eval.holds(effect.condition, binding, current)) {
+        (effect.negated ? deletes : adds).push_back(eval.instantiate(effect.atom, binding));
+      }
+      return false;
+    });
+  }
+  for (const GroundAtom& g : deletes) state.erase(g);
+  for (GroundAtom& g : adds) state.insert(std::move(g));
+}
+
 ValidationReport validate_plan(const LiftedTask& task, const Plan& plan,
                                const ValidateOptions& options) {
   FormulaEvaluator eval(task);
@@ -87,7 +103,6 @@ ValidationReport validate_plan(const LiftedTask& task, const Plan& plan,
   const auto objects = index_by_name(task.objects);
   AtomSet state = initial_state(task);
   std::vector<int> binding(eval.max_slots(), -1);
-  std::vector<GroundAtom> adds, deletes;
   ValidationReport report;
 
   for (int i = 0; i < static_cast<int>(plan.steps.size()); ++i) {
@@ -133,19 +148,7 @@ ValidationReport validate_plan(const LiftedTask& task, const Plan& plan,
       }
     }
 
-    // Every effect condition sees the state before the step; the sets apply afterwards.
-    adds.clear();
-    deletes.clear();
-    for (const Effect& effect : action.effects) {
-      eval.search(effect.variables, {}, binding, current, [&] {
-        if (eval.holds(effect.condition, binding, current)) {
-          (effect.negated ? deletes : adds).push_back(eval.instantiate(effect.atom, binding));
-        }
-        return false;
-      });
-    }
-    for (const GroundAtom& g : deletes) state.erase(g);
-    for (GroundAtom& g : adds) state.insert(std::move(g));
+    apply_action(action, binding, current, eval, state);
     report.steps += 1;
     report.cost += cost;
   }

@@ -16,7 +16,9 @@
 #include <vector>
 
 #include "planner/lifted_task.h"
+#include "planner/validate/formula_evaluator.h"
 #include "planner/validate/plan_reader.h"
+#include "planner/validate/world_state.h"
 
 namespace fleetplan::planner {
 
@@ -61,5 +63,12 @@ struct ValidateOptions {
 
 ValidationReport validate_plan(const LiftedTask& task, const Plan& plan,
                                const ValidateOptions& options = {});
+
+// One step of the lifted semantics: applies `action`, its parameters bound in `binding`, to
+// `state` (basic atoms). Every effect condition is evaluated in `current` (the state before the
+// step with its derived atoms); deletes apply before adds, so an add wins. The validator's own
+// step, shared with the differential check (planner/check).
+void apply_action(const Action& action, std::vector<int>& binding, const AtomSet& current,
+                  FormulaEvaluator& eval, AtomSet& state);
 
 }  // namespace fleetplan::planner

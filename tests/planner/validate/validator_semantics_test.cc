@@ -123,7 +123,7 @@ TEST(ValidatorSemantics, DerivedPredicatesAreStratified) {
   const std::vector<int> strata = compute_strata(g.task);
   EXPECT_LT(strata[g.reach], strata[g.isolated]);
   FormulaEvaluator eval(g.task);
-  AxiomEvaluator axioms(g.task, eval);
+  LiftedAxiomEvaluator axioms(g.task, eval);
   EXPECT_EQ(axioms.num_strata(), 2);
   AtomSet state = initial_state(g.task);
   axioms.extend(state);
