@@ -16,7 +16,7 @@ target_link_libraries(fleetplan_planner INTERFACE fleetplan_planner_core)
 
 # Sub-libraries in dependency order; each folder's CMakeLists defines fleetplan_<folder> and
 # links it into fleetplan_planner.
-foreach(module IN ITEMS pddl normalize ground validate heuristics search temporal)
+foreach(module IN ITEMS pddl normalize ground validate heuristics search temporal check)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -19,7 +19,7 @@ function(fleetplan_add_test name)
 endfunction()
 
 foreach(dir IN ITEMS planner planner/pddl planner/normalize planner/ground planner/validate
-                     planner/heuristics planner/search planner/temporal dispatcher dispatcher/model dispatcher/io
+                     planner/heuristics planner/search planner/temporal planner/check dispatcher dispatcher/model dispatcher/io
                      dispatcher/policies dispatcher/sim dispatcher/report dispatcher/decompose
                      dispatcher/live live fuzz planner/regressions
                      app reliability)

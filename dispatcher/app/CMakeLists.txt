@@ -1,6 +1,7 @@
 add_executable(fleetplan
   main.cc
   command.cc
+  cmd_check.cc
   cmd_compare.cc
   cmd_demo.cc
   cmd_dispatch.cc

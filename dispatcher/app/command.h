@@ -31,6 +31,7 @@ void add_common_options(boost::program_options::options_description& options);
 int run_ground(const CommandArgs& cmd);
 int run_plan(const CommandArgs& cmd);
 int run_validate(const CommandArgs& cmd);
+int run_check(const CommandArgs& cmd);
 int run_dispatch(const CommandArgs& cmd);
 int run_compare(const CommandArgs& cmd);
 int run_serve(const CommandArgs& cmd);

@@ -30,6 +30,8 @@ constexpr CommandEntry kCommands[] = {
     {"plan", "find a plan for DOMAIN PROBLEM (IPC format on stdout)", fleetplan::app::run_plan},
     {"validate", "check a plan for DOMAIN PROBLEM on the lifted semantics",
      fleetplan::app::run_validate},
+    {"check", "compare the grounded task with the lifted semantics, state by state",
+     fleetplan::app::run_check},
     {"dispatch", "simulate SCENARIO under one allocation policy, report metrics",
      fleetplan::app::run_dispatch},
     {"compare", "run every allocation policy on SCENARIO, side by side",
@@ -48,8 +50,9 @@ void print_usage(std::ostream& out) {
     out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
   }
   out << "\n'fleetplan COMMAND --help' describes a command.\n"
-         "exit codes: 0 success, 1 invalid plan, 2 input error, 3 unsolvable,\n"
-         "            4 time or memory limit reached, 5 internal error\n";
+         "exit codes: 0 success, 1 invalid plan (validate) or a difference (check),\n"
+         "            2 input error, 3 unsolvable, 4 time or memory limit reached,\n"
+         "            5 internal error\n";
 }
 
 int code(ExitCode c) { return static_cast<int>(c); }
