@@ -22,18 +22,19 @@
 
 namespace fleetplan::bench {
 
-// Runs argv (argv[0] a path) with stderr to `log` and stdout discarded; kills it after
-// `kill_after_s` seconds of wall time. Returns the exit code, or -1 if it was killed or
-// crashed. *cpu_s (if given) receives the child's user + system time, which on a shared
-// machine says more than the wall time.
+// Runs argv (argv[0] a path) with stderr to `log` and stdout to `out` (discarded when empty);
+// kills it after `kill_after_s` seconds of wall time. Returns the exit code, or -1 if it was
+// killed or crashed. *cpu_s (if given) receives the child's user + system time, which on a
+// shared machine says more than the wall time.
 inline int run_child(const std::vector<std::string>& argv, const std::string& log,
-                     double kill_after_s, double* cpu_s = nullptr) {
+                     double kill_after_s, double* cpu_s = nullptr, const std::string& out = "") {
   std::cout.flush();  // the child must not inherit (and flush) our buffered output
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout)) {
+    const std::string out_path = out.empty() ? "/dev/null" : out;
+    if (!std::freopen(log.c_str(), "w", stderr) || !std::freopen(out_path.c_str(), "w", stdout)) {
       _exit(127);
     }
     std::vector<char*> args;
