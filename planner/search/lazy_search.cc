@@ -4,6 +4,7 @@
 
 #include "planner/errors.h"
 #include "planner/ground/variable_order.h"
+#include "planner/search/eager_search.h"
 #include "planner/search/open_list.h"
 #include "planner/search/search_control.h"
 
@@ -20,7 +21,8 @@ LazySearch::LazySearch(const GroundTask& task, SearchOptions options)
     search_cost_.push_back(adjusted_cost(task, op, options_.cost_type));
   }
   using Order = SearchOptions::SuccessorOrder;
-  if (options_.successor_order == Order::kName || options_.successor_order == Order::kFastDownward) {
+  if (options_.successor_order == Order::kName ||
+      options_.successor_order == Order::kFastDownward) {
     const TieBreakingOrder computed =
         options_.order != nullptr ? TieBreakingOrder{} : fast_downward_order(task);
     const TieBreakingOrder& order = options_.order != nullptr ? *options_.order : computed;
@@ -45,7 +47,8 @@ SearchResult LazySearch::search() {
   heuristics_.notify_initial_state(registry_.get(current), current);
   ++stats.evaluated;
   if (!heuristics_.evaluate(registry_.get(current), current, use_preferred)) {
-    throw Unsolvable("proved unsolvable: the initial state is a dead end");
+    throw Unsolvable(initial_dead_end_message(options_.heuristics, heuristics_,
+                                              registry_.get(current), current));
   }
   control.report(heuristics_.values(), 0);
   space_[current].status = NodeStatus::kOpen;

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <iterator>
 #include <memory>
 
 #include "planner/errors.h"
@@ -16,27 +17,20 @@
 #include "planner/search/state_model.h"
 
 namespace fleetplan::planner {
+
+Heuristic* SearchPhase::add(std::unique_ptr<Heuristic> h, bool preferred) {
+  owned.push_back(std::move(h));
+  options.heuristics.push_back(owned.back().get());
+  if (preferred) options.preferred.push_back(owned.back().get());
+  return owned.back().get();
+}
+
+std::unique_ptr<SearchAlgorithm> SearchPhase::make(const GroundTask& task) const {
+  if (lazy) return std::make_unique<LazySearch>(task, options);
+  return std::make_unique<EagerSearch>(task, options);
+}
+
 namespace {
-
-// One search phase: the heuristics it owns and how to search with them.
-struct Phase {
-  // Fast Downward's orders, computed once for the heuristics and the search that share them.
-  std::unique_ptr<TieBreakingOrder> order;
-  std::vector<std::unique_ptr<Heuristic>> owned;
-  SearchOptions options;
-  bool lazy = false;
-
-  Heuristic* add(std::unique_ptr<Heuristic> h, bool preferred) {
-    owned.push_back(std::move(h));
-    options.heuristics.push_back(owned.back().get());
-    if (preferred) options.preferred.push_back(owned.back().get());
-    return owned.back().get();
-  }
-  std::unique_ptr<SearchAlgorithm> make(const GroundTask& task) const {
-    if (lazy) return std::make_unique<LazySearch>(task, options);
-    return std::make_unique<EagerSearch>(task, options);
-  }
-};
 
 // How a LAMA phase differs from Fast Downward's lama-first (the defaults are its choices:
 // RHW landmarks with reasonable orderings from mutex groups, no preferred operators from the
@@ -50,9 +44,9 @@ struct LamaVariant {
 };
 
 // LAMA's pair of heuristics: h^FF (preferred operators) and landmark count.
-Phase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType search_costs,
-                 bool greedy, int weight, const LamaVariant& variant = {}) {
-  Phase p;
+SearchPhase lama_phase(const GroundTask& task, CostType heuristic_costs, CostType search_costs,
+                       bool greedy, int weight, const LamaVariant& variant = {}) {
+  SearchPhase p;
   p.lazy = true;
   p.order = std::make_unique<TieBreakingOrder>(fast_downward_order(task));
   p.add(std::make_unique<FFHeuristic>(task, heuristic_costs, RelaxedOrder::of(*p.order)), true);
@@ -78,10 +72,10 @@ struct ConfigInfo {
   const char* help;
   bool optimal;
   // Phase number i of the configuration (anytime ones have several); false when there is none.
-  bool (*phase)(const GroundTask&, int, Phase&);
+  bool (*phase)(const GroundTask&, int, SearchPhase&);
 };
 
-bool lama_first(const GroundTask& task, int i, Phase& p) {
+bool lama_first(const GroundTask& task, int i, SearchPhase& p) {
   if (i > 0) return false;
   p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1);
   return true;
@@ -89,38 +83,53 @@ bool lama_first(const GroundTask& task, int i, Phase& p) {
 
 // lama-first with one difference from Fast Downward's, for comparison.
 template <LamaVariant (*kVariant)()>
-bool lama_first_variant(const GroundTask& task, int i, Phase& p) {
+bool lama_first_variant(const GroundTask& task, int i, SearchPhase& p) {
   if (i > 0) return false;
   p = lama_phase(task, CostType::kOne, CostType::kOne, true, 1, kVariant());
   return true;
 }
 
 using Order = SearchOptions::SuccessorOrder;
-LamaVariant successors_by_id() { return {.successor_order = Order::kOperatorId}; }
-LamaVariant successors_by_trie() { return {.successor_order = Order::kTrie}; }
-LamaVariant successors_by_name() { return {.successor_order = Order::kName}; }
+LamaVariant successors_by_id() {
+  return {.successor_order = Order::kOperatorId};
+}
+LamaVariant successors_by_trie() {
+  return {.successor_order = Order::kTrie};
+}
+LamaVariant successors_by_name() {
+  return {.successor_order = Order::kName};
+}
 // LAMA as published (2008/2011): the landmark heuristic marks preferred operators too.
-LamaVariant landmark_preferred() { return {.landmark_preferred = true}; }
-LamaVariant unordered_landmarks() { return {.reasonable_orderings = false}; }
-LamaVariant no_mutex_orderings() { return {.mutex_orderings = false}; }
+LamaVariant landmark_preferred() {
+  return {.landmark_preferred = true};
+}
+LamaVariant unordered_landmarks() {
+  return {.reasonable_orderings = false};
+}
+LamaVariant no_mutex_orderings() {
+  return {.mutex_orderings = false};
+}
 // The h^1 landmarks (no disjunctive ones) with reasonable orderings of the goals only, and
 // successors by operator id: lama-first's choices up to 14 Dec 2026 (the relaxation's order
 // aside).
 LamaVariant h1_landmarks() {
-  return {.factory = LandmarkFactory::kH1, .mutex_orderings = false,
+  return {.factory = LandmarkFactory::kH1,
+          .mutex_orderings = false,
           .successor_order = Order::kOperatorId};
 }
 
-bool lama(const GroundTask& task, int i, Phase& p) {
+bool lama(const GroundTask& task, int i, SearchPhase& p) {
   // As Fast Downward's lama alias: unit costs first, then cost+1, weights falling to 1 (the
   // last phase repeats while it keeps finding better plans).
   static constexpr int kWeights[] = {5, 3, 2, 1};
+  static constexpr int kLast = static_cast<int>(std::size(kWeights)) - 1;
   if (!task.has_action_costs) {
     if (i == 0) {
       p = lama_phase(task, CostType::kNormal, CostType::kNormal, true, 1);
     } else {
       p = lama_phase(task, CostType::kNormal, CostType::kNormal, false,
-                     kWeights[std::min(i - 1, 3)]);
+                     kWeights[std::min(i - 1, kLast)]);
+      p.repeats = i - 1 >= kLast;
     }
     return true;
   }
@@ -130,27 +139,28 @@ bool lama(const GroundTask& task, int i, Phase& p) {
     p = lama_phase(task, CostType::kPlusOne, CostType::kPlusOne, true, 1);
   } else {
     p = lama_phase(task, CostType::kPlusOne, CostType::kPlusOne, false,
-                   kWeights[std::min(i - 2, 3)]);
+                   kWeights[std::min(i - 2, kLast)]);
+    p.repeats = i - 2 >= kLast;
   }
   return true;
 }
 
 template <typename H, bool kEager, bool kPreferred>
-bool greedy_with(const GroundTask& task, int i, Phase& p) {
+bool greedy_with(const GroundTask& task, int i, SearchPhase& p) {
   if (i > 0) return false;
   p.lazy = !kEager;
   p.add(std::make_unique<H>(task, CostType::kNormal), kPreferred);
   return true;
 }
 
-bool gbfs_goalcount(const GroundTask& task, int i, Phase& p) {
+bool gbfs_goalcount(const GroundTask& task, int i, SearchPhase& p) {
   if (i > 0) return false;
   p.add(std::make_unique<GoalCountHeuristic>(task), false);
   return true;
 }
 
 template <typename H>
-bool astar_with(const GroundTask& task, int i, Phase& p) {
+bool astar_with(const GroundTask& task, int i, SearchPhase& p) {
   if (i > 0) return false;
   p.add(std::make_unique<H>(task, CostType::kNormal), false);
   p.options.greedy = false;
@@ -158,7 +168,7 @@ bool astar_with(const GroundTask& task, int i, Phase& p) {
   return true;
 }
 
-bool wastar_ff(const GroundTask& task, int i, Phase& p) {
+bool wastar_ff(const GroundTask& task, int i, SearchPhase& p) {
   if (i > 0) return false;
   p.add(std::make_unique<FFHeuristic>(task, CostType::kNormal), true);
   p.options.greedy = false;
@@ -169,8 +179,8 @@ bool wastar_ff(const GroundTask& task, int i, Phase& p) {
 
 constexpr ConfigInfo kConfigs[] = {
     {"lama-first",
-     "lazy GBFS, h^FF + landmark count (RHW), preferred operators, unit costs (default)",
-     false, lama_first},
+     "lazy GBFS, h^FF + landmark count (RHW), preferred operators, unit costs (default)", false,
+     lama_first},
     {"lama-first-lmpref", "lama-first with preferred operators from landmark count as well", false,
      lama_first_variant<landmark_preferred>},
     {"lama-first-unordered", "lama-first without reasonable orderings", false,
@@ -183,8 +193,8 @@ constexpr ConfigInfo kConfigs[] = {
      lama_first_variant<successors_by_trie>},
     {"lama-first-name", "lama-first, successors in operator-name order", false,
      lama_first_variant<successors_by_name>},
-    {"lama-first-h1", "lama-first with h^1 landmarks, goal orderings only, successors by id",
-     false, lama_first_variant<h1_landmarks>},
+    {"lama-first-h1", "lama-first with h^1 landmarks, goal orderings only, successors by id", false,
+     lama_first_variant<h1_landmarks>},
     {"lama",
      "anytime LAMA: lama-first, then lazy weighted A* w=5,3,2,1, better plans until the "
      "time limit",
@@ -209,6 +219,29 @@ const ConfigInfo* find_config(const std::string& name) {
   return nullptr;
 }
 
+const ConfigInfo& known_config(const std::string& name) {
+  const ConfigInfo* config = find_config(name);
+  if (config == nullptr) {
+    throw InputError(
+        {}, "unknown search configuration '" + name + "'; known configurations:\n" + config_help());
+  }
+  return *config;
+}
+
+// Why search found no plan. Only the heuristics' dead ends prune states, and every heuristic
+// that declares them (h^FF, h^add, h^max, landmark count, LM-cut) does so in the delete
+// relaxation: say so, since a bug there would prune states that have plans.
+std::string exhausted_message(const SearchStatistics& statistics) {
+  std::string message = "proved unsolvable: search space exhausted";
+  if (statistics.dead_ends == 1) {
+    message += " (1 state pruned as a dead end of the delete relaxation)";
+  } else if (statistics.dead_ends > 1) {
+    message += fmt::format(" ({} states pruned as dead ends of the delete relaxation)",
+                           statistics.dead_ends);
+  }
+  return message;
+}
+
 }  // namespace
 
 std::vector<std::string> config_names() {
@@ -229,12 +262,12 @@ bool is_config(const std::string& name) {
   return find_config(name) != nullptr;
 }
 
+bool config_phase(const GroundTask& task, const std::string& name, int i, SearchPhase& phase) {
+  return known_config(name).phase(task, i, phase);
+}
+
 PlannerResult run_planner(const GroundTask& task, const PlannerOptions& options) {
-  const ConfigInfo* config = find_config(options.config);
-  if (config == nullptr) {
-    throw InputError({}, "unknown search configuration '" + options.config +
-                             "'; known configurations:\n" + config_help());
-  }
+  const ConfigInfo& config = known_config(options.config);
   SearchLimits limits = SearchLimits::from(options.time_limit_s, options.memory_limit_mb);
   limits.progress_interval_s = options.progress_interval_s;
 
@@ -251,8 +284,8 @@ PlannerResult run_planner(const GroundTask& task, const PlannerOptions& options)
   PlannerResult result;
   long long bound = std::numeric_limits<int>::max();
   for (int i = 0;; ++i) {
-    Phase phase;
-    if (!config->phase(task, i, phase)) break;
+    SearchPhase phase;
+    if (!config.phase(task, i, phase)) break;
     phase.options.limits = limits;
     phase.options.bound = static_cast<int>(bound);
     if (i > 0) spdlog::info("Anytime phase {} (bound {})", i + 1, bound);
@@ -277,13 +310,13 @@ PlannerResult run_planner(const GroundTask& task, const PlannerOptions& options)
       result.cost = r.cost;
       ++result.plans_found;
       bound = r.cost;
-      result.proved_optimal = config->optimal;
+      result.proved_optimal = config.optimal;
       if (options.on_plan) options.on_plan(r.plan, r.cost);
       if (r.cost == 0) break;
       continue;
     }
     if (result.plans_found == 0) {
-      throw Unsolvable("proved unsolvable: search space exhausted");
+      throw Unsolvable(exhausted_message(result.statistics));
     }
     // A bounded phase that exhausts with weight 1 proves the best plan optimal.
     if (!phase.options.greedy && phase.options.weight == 1) {

@@ -7,4 +7,10 @@ if(TARGET fleetplan_pddl AND TARGET fleetplan_ground AND TARGET fleetplan_valida
   fleetplan_add_test(search_golden_test
     SOURCES golden_plans_test.cc
     LIBS fleetplan_search fleetplan_ground fleetplan_pddl fleetplan_validate)
+
+  # No configuration calls a task with a known plan unsolvable: the repository's plans and Fast
+  # Downward's of ../shared/baselines (skipped when absent), whose reader it shares.
+  fleetplan_add_test(search_known_plans_test
+    SOURCES known_plans_test.cc ../validate/corpus_check.cc ../validate/plan_mutations.cc
+    LIBS fleetplan_search fleetplan_ground fleetplan_pddl fleetplan_validate)
 endif()
