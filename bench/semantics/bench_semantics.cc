@@ -4,14 +4,10 @@
 //   bench_semantics --benchmarks DIR [--benchmarks DIR ...] [--problems N] [--domain SUBSTRING]
 //                   [--bfs N] [--walks N] [--length L] [--time-limit S] [--tsv OUT] [--json OUT]
 //
-// A domain is a folder holding PDDL problems (or an instances/ folder of them) and their domain
-// file: `domain.pddl`, per problem `pNN-domain.pddl` / `domain_PROBLEM.pddl` /
-// `domain-PROBLEM.pddl` (the IPC collection's conventions; IPC 2011's instances/instance-N.pddl
-// with domains/domain-N.pddl), or the folder's one file named *domain*. This repository's layout
-// (domains/D/domain.pddl, problems/D/*.pddl) is recognised too. The N smallest problems of each (by
-// file size) are checked, one child process per instance, on the complete and on the planner's
-// grounding. One line per instance as it goes, a table per domain at the end; exit 1 when any
-// difference was found.
+// The folders' layouts are planner/check/instances.h's. The N smallest problems of each domain
+// (by file size) are checked, one child process per instance, on the complete and on the
+// planner's grounding. One line per instance as it goes, a table per domain at the end; exit 1
+// when any difference was found.
 #include <fmt/format.h>
 
 #include <boost/program_options.hpp>
@@ -25,16 +21,14 @@
 
 #include "bench/common/bench_util.h"
 #include "bench/common/command_line.h"
+#include "planner/check/instances.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
 
 namespace {
 
-struct Instance {
-  std::string folder, domain, problem;  // domain: the folder's name
-  fs::path domain_file, problem_file;
-};
+using Instance = fleetplan::planner::check::BenchmarkInstance;
 
 struct Row {
   Instance instance;
@@ -45,75 +39,6 @@ struct Row {
   double seconds = 0;
   std::string first_difference;
 };
-
-bool is_pddl(const fs::path& p) {
-  return p.extension() == ".pddl";
-}
-
-// The domain file of `problem` in its folder, or an empty path.
-fs::path domain_of(const fs::path& problem) {
-  const fs::path dir = problem.parent_path();
-  const std::string stem = problem.stem().string();
-  const std::string prefix = stem.substr(0, stem.find('-'));
-  // IPC 2011 temporal: instances/instance-N.pddl with domains/domain-N.pddl.
-  const std::string number = stem.substr(std::min(stem.find('-'), stem.size()));
-  for (const fs::path& candidate :
-       {dir / (prefix + "-domain.pddl"), dir / ("domain_" + problem.filename().string()),
-        dir / ("domain-" + problem.filename().string()), dir / (stem + "-domain.pddl"),
-        dir / "domain.pddl", dir.parent_path() / "domain.pddl",
-        dir.parent_path() / "domains" / ("domain" + number + ".pddl")}) {
-    if (fs::exists(candidate)) return candidate;
-  }
-  // A folder with one domain file of another name (ROSPlan's domain_turtlebot.pddl).
-  fs::path only;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (!is_pddl(entry.path()) ||
-        entry.path().filename().string().find("domain") == std::string::npos) {
-      continue;
-    }
-    if (!only.empty()) return {};
-    only = entry.path();
-  }
-  return only;
-}
-
-// The IPC layout (FOLDER/DOMAIN/ holds the domain file and the problems) or this repository's
-// (FOLDER/domains/DOMAIN/domain.pddl, FOLDER/problems/DOMAIN/*.pddl).
-std::vector<Instance> discover(const std::string& folder, int per_domain,
-                               const std::string& filter) {
-  std::vector<Instance> out;
-  const bool repository_layout = fs::is_directory(fs::path(folder) / "domains") &&
-                                 fs::is_directory(fs::path(folder) / "problems");
-  std::vector<fs::path> domains;
-  for (const auto& entry : fs::directory_iterator(repository_layout ? fs::path(folder) / "problems"
-                                                                    : fs::path(folder))) {
-    if (entry.is_directory()) domains.push_back(entry.path());
-  }
-  std::sort(domains.begin(), domains.end());
-  for (const fs::path& dir : domains) {
-    const std::string name = dir.filename().string();
-    if (!filter.empty() && name.find(filter) == std::string::npos) continue;
-    const fs::path shared_domain = fs::path(folder) / "domains" / name / "domain.pddl";
-    if (repository_layout && !fs::exists(shared_domain)) continue;
-    std::vector<std::pair<std::uintmax_t, fs::path>> problems;
-    // The IPC 2011 temporal layout: DOMAIN/domain.pddl beside DOMAIN/instances/.
-    const fs::path problem_dir = fs::is_directory(dir / "instances") ? dir / "instances" : dir;
-    for (const auto& entry : fs::directory_iterator(problem_dir)) {
-      const fs::path p = entry.path();
-      if (!entry.is_regular_file() || !is_pddl(p)) continue;
-      if (p.filename().string().find("domain") != std::string::npos) continue;
-      if (!repository_layout && domain_of(p).empty()) continue;
-      problems.emplace_back(fs::file_size(p), p);
-    }
-    std::sort(problems.begin(), problems.end());
-    for (int i = 0; i < per_domain && i < static_cast<int>(problems.size()); ++i) {
-      const fs::path& p = problems[i].second;
-      out.push_back(
-          {folder, name, p.stem().string(), repository_layout ? shared_domain : domain_of(p), p});
-    }
-  }
-  return out;
-}
 
 void read_result(const std::string& json_file, Row& row) {
   const nlohmann::json j = nlohmann::json::parse(fleetplan::bench::read_file(json_file));
@@ -171,7 +96,8 @@ int main(int argc, char** argv) {
       std::cerr << "bench_semantics: no such folder: " << folder << "\n";
       return 2;
     }
-    for (Instance& i : discover(folder, per_domain, filter)) instances.push_back(std::move(i));
+    for (Instance& i : fleetplan::planner::check::find_instances(folder, per_domain, filter))
+      instances.push_back(std::move(i));
   }
   std::cout << fmt::format("{} instances in {} folder(s)\n", instances.size(), folders.size());
 

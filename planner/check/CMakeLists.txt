@@ -1,5 +1,6 @@
 # The differential check of the ground task against the lifted semantics (semantic_check.h).
 add_library(fleetplan_check
+  instances.cc
   semantic_check.cc
 )
 target_link_libraries(fleetplan_check

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "planner/check/instances.h"
 #include "planner/check/semantic_check.h"
 #include "planner/ground/grounder.h"
 
@@ -52,23 +53,13 @@ void expect_no_differences(const Instance& instance) {
   }
 }
 
-// The smallest problem of every domain in domains/ + problems/.
+// The smallest problem of every domain in domains/, wherever in problems/ (problems/e2e/ holds
+// those of the robot domains: service, factory, waypoints).
 std::vector<Instance> repository_instances() {
-  const fs::path root = FLEETPLAN_SOURCE_DIR;
   std::vector<Instance> out;
-  for (const auto& entry : fs::directory_iterator(root / "problems")) {
-    const fs::path domain = root / "domains" / entry.path().filename() / "domain.pddl";
-    if (!entry.is_directory() || !fs::exists(domain)) continue;
-    std::vector<std::pair<std::uintmax_t, fs::path>> problems;
-    for (const auto& p : fs::directory_iterator(entry.path())) {
-      if (p.path().extension() == ".pddl") problems.emplace_back(fs::file_size(p.path()), p.path());
-    }
-    if (problems.empty()) continue;
-    const fs::path smallest = std::min_element(problems.begin(), problems.end())->second;
-    out.push_back({entry.path().filename().string(), domain.string(), smallest.string()});
+  for (const BenchmarkInstance& i : find_instances(FLEETPLAN_SOURCE_DIR, 1)) {
+    out.push_back({i.domain, i.domain_file.string(), i.problem_file.string()});
   }
-  std::sort(out.begin(), out.end(),
-            [](const Instance& a, const Instance& b) { return a.name < b.name; });
   return out;
 }
 
