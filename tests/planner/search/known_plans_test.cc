@@ -42,15 +42,30 @@ namespace fs = std::filesystem;
 // plan optimal first; A* runs out of it on the larger psr-middle tasks).
 constexpr double kSearchSeconds = 1;
 
+// Under AddressSanitizer (.ci/sanitize) the run is after memory errors, and building and
+// evaluating the heuristics is ten times slower there: smaller budgets below.
+#if defined(__SANITIZE_ADDRESS__)
+#define FLEETPLAN_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FLEETPLAN_ASAN 1
+#endif
+#endif
+#ifdef FLEETPLAN_ASAN
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // On the shared suite, only tasks with at most this many operators (as the grounder's suite test)
 // have their configurations checked, and in a domain without any, its smallest task: building
 // the heuristics of all configurations (14 landmark graphs) on the largest tasks takes minutes.
-constexpr int kMaxOperators = 5000;
+constexpr int kMaxOperators = kSanitized ? 1000 : 5000;
 
 // Operators times plan states evaluated per configuration phase, at most: every heuristic of
 // every configuration at every state of the longest plans on the largest tasks of the shared
 // suite takes over ten minutes (LM-cut mostly). Beyond it only every k-th state is evaluated.
-constexpr std::size_t kEvaluationBudget = 50000;
+constexpr std::size_t kEvaluationBudget = kSanitized ? 10000 : 50000;
 
 std::string label(const SuiteInstance& instance) {
   return instance.domain + "/" + fs::path(instance.problem_file).stem().string();
