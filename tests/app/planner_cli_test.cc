@@ -52,8 +52,8 @@ TEST(PlannerCli, UnknownCommandIsAnInputError) {
 TEST(PlannerCli, GroundPrintsSizesAndPhaseTimes) {
   const CliOutput r = run("ground " + kBlocksDomain + " " + kBlocksProblem);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* field : {"facts", "operators", "axioms", "time parse", "time normalise",
-                            "time ground"}) {
+  for (const char* field :
+       {"facts", "operators", "axioms", "time parse", "time normalise", "time ground"}) {
     EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n" << r.output;
   }
   // blocks with 4 blocks: pick-up/put-down 4 each, stack/unstack 12 each (no block on itself).
@@ -99,11 +99,12 @@ TEST(PlannerCli, SyntaxErrorShowsPositionLineAndCaret) {
 }
 
 TEST(PlannerCli, DurativeActionsAreRefusedAsUnsupported) {
-  const std::string domain = temp_file("durative.pddl",
-                                       "(define (domain t) (:requirements :durative-actions)\n"
-                                       "  (:predicates (p))\n"
-                                       "  (:durative-action a :parameters () :duration (= ?duration 1)\n"
-                                       "    :condition () :effect (at end (p))))\n");
+  const std::string domain =
+      temp_file("durative.pddl",
+                "(define (domain t) (:requirements :durative-actions)\n"
+                "  (:predicates (p))\n"
+                "  (:durative-action a :parameters () :duration (= ?duration 1)\n"
+                "    :condition () :effect (at end (p))))\n");
   const std::string problem =
       temp_file("durative-p.pddl", "(define (problem q) (:domain t) (:init) (:goal (p)))\n");
   const CliOutput r = run("ground " + domain + " " + problem);
@@ -113,10 +114,10 @@ TEST(PlannerCli, DurativeActionsAreRefusedAsUnsupported) {
 }
 
 TEST(PlannerCli, StrictTurnsWarningsIntoErrors) {
-  const std::string problem = temp_file(
-      "foreign.pddl",
-      "(define (problem q) (:domain other) (:objects a)\n"
-      "  (:init (clear a) (ontable a) (handempty)) (:goal (holding a)))\n");
+  const std::string problem =
+      temp_file("foreign.pddl",
+                "(define (problem q) (:domain other) (:objects a)\n"
+                "  (:init (clear a) (ontable a) (handempty)) (:goal (holding a)))\n");
   EXPECT_EQ(run("ground " + kBlocksDomain + " " + problem).exit_code, 0);
   const CliOutput strict = run("ground --strict " + kBlocksDomain + " " + problem);
   EXPECT_EQ(strict.exit_code, 2);
@@ -141,6 +142,31 @@ TEST(PlannerCli, ValidateNamesAnUnknownAction) {
   const CliOutput r = run("validate " + kBlocksDomain + " " + kBlocksProblem + " " + plan);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("teleport"), std::string::npos) << r.output;
+}
+
+TEST(PlannerCli, CheckFindsNoDifferenceAndSaysSo) {
+  const CliOutput r = run("check " + repo("domains/power-restore/domain.pddl") + " " +
+                          repo("problems/power-restore/chain.pddl"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("complete grounding"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("planner grounding"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("NO DIFFERENCES"), std::string::npos) << r.output;
+}
+
+TEST(PlannerCli, CheckWritesJsonPerGrounding) {
+  const CliOutput r =
+      run("check " + kBlocksDomain + " " + kBlocksProblem + " --grounding complete --json -q");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"complete\""), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("\"planner\""), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"differences\": 0"), std::string::npos) << r.output;
+}
+
+TEST(PlannerCli, CheckRefusesABadGroundingName) {
+  const CliOutput r = run("check " + kBlocksDomain + " " + kBlocksProblem + " --grounding most");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--grounding must be complete, planner or both"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace
