@@ -1,8 +1,8 @@
 #include "planner/check/instances.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <regex>
 #include <tuple>
