@@ -6,25 +6,6 @@
 
 namespace fleetplan::planner {
 
-std::string initial_dead_end_message(const std::vector<Heuristic*>& heuristics,
-                                     const HeuristicSet& set, const StateView& state, StateId id) {
-  // The set stops at the first heuristic that finds the dead end: ask the later ones too, so
-  // that the message names every heuristic that agrees (this happens once, search is over).
-  std::string names;
-  bool found = false;
-  for (std::size_t i = 0; i < heuristics.size(); ++i) {
-    const bool dead = found ? heuristics[i]->compute(state, id, nullptr) == kDeadEnd
-                            : set.values()[i] == kDeadEnd;
-    if (!dead) continue;
-    found = true;
-    names += (names.empty() ? "" : ", ") + heuristics[i]->name();
-  }
-  std::string message =
-      "proved unsolvable: the initial state is a dead end of the delete relaxation";
-  if (!names.empty()) message += " (" + names + ")";
-  return message;
-}
-
 EagerSearch::EagerSearch(const GroundTask& task, SearchOptions options)
     : task_(task),
       options_(std::move(options)),
@@ -64,8 +45,7 @@ SearchResult EagerSearch::search() {
   heuristics_.notify_initial_state(registry_.get(init), init);
   ++stats.evaluated;
   if (!heuristics_.evaluate(registry_.get(init), init, false)) {
-    throw Unsolvable(
-        initial_dead_end_message(options_.heuristics, heuristics_, registry_.get(init), init));
+    throw Unsolvable(initial_dead_end_message(heuristics_, registry_.get(init), init));
   }
   control.report(heuristics_.values(), 0);
   store_h(init);

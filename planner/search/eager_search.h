@@ -5,7 +5,6 @@
 // heuristics and used by weighted A*); without, only its parent pointer is updated.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "planner/ground_task.h"
@@ -17,13 +16,6 @@
 #include "planner/search/state_registry.h"
 
 namespace fleetplan::planner {
-
-// The message of the Unsolvable a search throws when `heuristics` (in `set`, whose last
-// evaluation, of `state`, failed) call its initial state a dead end: the names of all the
-// heuristics that do, and that they see it in the delete relaxation, which all heuristics that
-// declare dead ends solve (h^FF, h^add, h^max, landmark count, LM-cut). Shared with LazySearch.
-std::string initial_dead_end_message(const std::vector<Heuristic*>& heuristics,
-                                     const HeuristicSet& set, const StateView& state, StateId id);
 
 class EagerSearch : public SearchAlgorithm {
  public:

@@ -35,6 +35,28 @@ bool HeuristicSet::evaluate(const StateView& state, StateId id, bool want_prefer
   return true;
 }
 
+std::string HeuristicSet::dead_end_names(const StateView& state, StateId id) {
+  std::string names;
+  bool found = false;
+  for (std::size_t i = 0; i < heuristics_.size(); ++i) {
+    // values_ past the first dead end are those of an earlier state.
+    const bool dead =
+        found ? heuristics_[i]->compute(state, id, nullptr) == kDeadEnd : values_[i] == kDeadEnd;
+    if (!dead) continue;
+    found = true;
+    names += (names.empty() ? "" : ", ") + heuristics_[i]->name();
+  }
+  return names;
+}
+
+std::string initial_dead_end_message(HeuristicSet& set, const StateView& state, StateId id) {
+  const std::string names = set.dead_end_names(state, id);
+  std::string message =
+      "proved unsolvable: the initial state is a dead end of the delete relaxation";
+  if (!names.empty()) message += " (" + names + ")";
+  return message;
+}
+
 void HeuristicSet::notify_initial_state(const StateView& state, StateId id) {
   for (Heuristic* h : heuristics_) h->notify_initial_state(state, id);
 }

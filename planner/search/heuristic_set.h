@@ -2,6 +2,7 @@
 // is a dead end, and the union of their preferred operators.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "planner/heuristics/heuristic.h"
@@ -22,6 +23,9 @@ class HeuristicSet {
   // The preferred operators of the last evaluation (sorted, unique).
   const std::vector<OperatorId>& preferred_operators() const { return preferred_ops_; }
   bool uses_preferred() const { return !preferred_.empty(); }
+  // After evaluate() returned false for `state`: the names of every heuristic that calls it a
+  // dead end, ", "-separated. evaluate() stops at the first; the later ones are computed now.
+  std::string dead_end_names(const StateView& state, StateId id);
   int size() const { return static_cast<int>(heuristics_.size()); }
 
   void notify_initial_state(const StateView& state, StateId id);
@@ -35,5 +39,11 @@ class HeuristicSet {
   std::vector<char> preferred_flag_;
   std::vector<OperatorId> preferred_ops_;
 };
+
+// The message of the Unsolvable a search throws when the heuristics of `set`, whose last
+// evaluation (of `state`) failed, call its initial state a dead end: every heuristic that
+// declares dead ends (h^FF, h^add, h^max, landmark count, LM-cut) sees them in the delete
+// relaxation, so the message says so and names them.
+std::string initial_dead_end_message(HeuristicSet& set, const StateView& state, StateId id);
 
 }  // namespace fleetplan::planner

@@ -4,7 +4,6 @@
 
 #include "planner/errors.h"
 #include "planner/ground/variable_order.h"
-#include "planner/search/eager_search.h"
 #include "planner/search/open_list.h"
 #include "planner/search/search_control.h"
 
@@ -47,8 +46,7 @@ SearchResult LazySearch::search() {
   heuristics_.notify_initial_state(registry_.get(current), current);
   ++stats.evaluated;
   if (!heuristics_.evaluate(registry_.get(current), current, use_preferred)) {
-    throw Unsolvable(initial_dead_end_message(options_.heuristics, heuristics_,
-                                              registry_.get(current), current));
+    throw Unsolvable(initial_dead_end_message(heuristics_, registry_.get(current), current));
   }
   control.report(heuristics_.values(), 0);
   space_[current].status = NodeStatus::kOpen;

@@ -183,12 +183,9 @@ DeadEndCheck check_heuristics(const GroundTask& task, const std::vector<Heuristi
     if (i % stride != 0 && i + 1 != replay.states.size()) continue;
     ++check.evaluated;
     if (set.evaluate(registry.get(id), id, set.uses_preferred())) continue;
-    // The set stops at the first heuristic that finds a dead end.
-    const auto dead = std::find(set.values().begin(), set.values().end(), kDeadEnd);
     const std::string where = i == 0 ? std::string("the initial state")
                                      : "the state after " + step_text(plan, replay.steps[i - 1]);
-    check.dead_end =
-        heuristics[dead - set.values().begin()]->name() + " calls " + where + " a dead end";
+    check.dead_end = set.dead_end_names(registry.get(id), id) + " calls " + where + " a dead end";
     break;
   }
   return check;
