@@ -218,20 +218,7 @@ class Checker {
 
   void compare_state(const StateView& view, const AtomSet& basic, const AtomSet& full, int self) {
     std::vector<std::string> basic_diff, derived_diff;
-    for (const auto& [f, atom] : atom_of_fact_) {
-      const bool g = view.test(f), l = full.count(atom) > 0;
-      if (g == l) continue;
-      (ground_.facts[f].is_derived ? derived_diff : basic_diff)
-          .push_back(fmt::format("{}: ground {}, lifted {}", ground_.facts[f].name, g, l));
-    }
-    if (options_.complete) {
-      for (const GroundAtom& a : full) {
-        if (fact_of_atom_.count(a) || constant_atoms_.count(a)) continue;
-        (lifted_.predicates[a.predicate].is_derived ? derived_diff : basic_diff)
-            .push_back(atom_name(a) + ": true in the lifted state, not a fact of the ground task");
-      }
-      check_constants(basic, basic_diff);
-    }
+    compare_facts(view, full, basic, true, basic_diff, derived_diff);
     if (!basic_diff.empty()) difference(Kind::kFact, "", basic_diff, view, self);
     if (!derived_diff.empty()) difference(Kind::kDerivedFact, "", derived_diff, view, self);
     std::fill(binding_.begin(), binding_.end(), -1);
@@ -241,39 +228,45 @@ class Checker {
     }
   }
 
-  // The atoms the grounder evaluated away as constant still hold, all of them.
-  void check_constants(const AtomSet& basic, std::vector<std::string>& out) const {
+  // The facts of `view` against the lifted atoms `lifted` (`basic`: its basic ones), derived
+  // facts too when `with_derived`: a line per difference into `basic_diff` or `derived_diff`.
+  // With a complete grounding also every lifted atom that is neither a fact nor constant, and
+  // every atom the grounder evaluated away as constant that no longer holds.
+  void compare_facts(const StateView& view, const AtomSet& lifted, const AtomSet& basic,
+                     bool with_derived, std::vector<std::string>& basic_diff,
+                     std::vector<std::string>& derived_diff) const {
+    for (const auto& [f, atom] : atom_of_fact_) {
+      const bool derived = ground_.facts[f].is_derived;
+      if (derived && !with_derived) continue;
+      const bool g = view.test(f), l = lifted.count(atom) > 0;
+      if (g == l) continue;
+      (derived ? derived_diff : basic_diff)
+          .push_back(fmt::format("{}: ground {}, lifted {}", ground_.facts[f].name, g, l));
+    }
+    if (!options_.complete) return;
+    for (const GroundAtom& a : lifted) {
+      if (fact_of_atom_.count(a) || constant_atoms_.count(a)) continue;
+      (lifted_.predicates[a.predicate].is_derived ? derived_diff : basic_diff)
+          .push_back(atom_name(a) + ": true in the lifted state, not a fact of the ground task");
+    }
     for (const GroundAtom& a : constant_atoms_) {
-      if (!basic.count(a)) out.push_back(atom_name(a) + ": constant for the grounder, false now");
+      if (!basic.count(a)) {
+        basic_diff.push_back(atom_name(a) + ": constant for the grounder, false now");
+      }
     }
   }
 
   void compare_successor(OperatorId o, const LiftedInstance& instance, const Node& n,
                          const StateView& before, int self) {
-    const StateView view(n.ground);
+    // Basic facts only: the derived ones are compared when the state is visited.
     std::vector<std::string> diff;
-    for (const auto& [f, atom] : atom_of_fact_) {
-      if (ground_.facts[f].is_derived) continue;  // compared when the state is visited
-      const bool g = view.test(f), l = n.lifted.count(atom) > 0;
-      if (g != l)
-        diff.push_back(fmt::format("{}: ground {}, lifted {}", ground_.facts[f].name, g, l));
-    }
-    if (options_.complete) {
-      for (const GroundAtom& a : n.lifted) {
-        if (!fact_of_atom_.count(a) && !constant_atoms_.count(a)) {
-          diff.push_back(atom_name(a) +
-                         ": added on the lifted side, not a fact of the ground task");
-        }
-      }
-      check_constants(n.lifted, diff);
-    }
+    compare_facts(StateView(n.ground), n.lifted, n.lifted, false, diff, diff);
     if (!diff.empty()) difference(Kind::kSuccessor, n.action, diff, before, self);
     if (!lifted_.has_action_costs) return;
     double cost = 0;
     const Action& action = lifted_.actions[instance.action];
     if (action.cost) {
-      std::vector<int> binding = instance.binding;
-      const auto value = eval_.evaluate(*action.cost, binding, nullptr);
+      const auto value = eval_.evaluate(*action.cost, instance.binding, nullptr);
       cost = value ? *value : -1;
     }
     if (std::llround(cost) != ground_.operators[o].cost) {
