@@ -8,7 +8,6 @@
 #include "dispatcher/app/command.h"
 #include "planner/check/semantic_check.h"
 #include "planner/ground/grounder.h"
-#include "planner/temporal/temporal_files.h"
 
 namespace po = boost::program_options;
 
@@ -77,9 +76,9 @@ int run_check(const CommandArgs& cmd) {
   }
 
   std::vector<planner::Diagnostic> warnings;
-  const bool temporal = planner::temporal::is_temporal_domain(domain_file);
+  bool temporal = false;
   const planner::LiftedTask lifted = planner::check::load_checked_task(
-      domain_file, problem_file, vm.count("strict") > 0, &warnings);
+      domain_file, problem_file, vm.count("strict") > 0, &warnings, &temporal);
   for (const auto& w : warnings) std::cerr << w.format() << "\n";
 
   nlohmann::json out = {

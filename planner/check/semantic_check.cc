@@ -398,8 +398,10 @@ std::string SemanticCheckReport::format() const {
 }
 
 LiftedTask load_checked_task(const std::string& domain_file, const std::string& problem_file,
-                             bool strict, std::vector<Diagnostic>* warnings) {
-  if (temporal::is_temporal_domain(domain_file)) {
+                             bool strict, std::vector<Diagnostic>* warnings, bool* is_temporal) {
+  const bool durative = temporal::is_temporal_domain(domain_file);
+  if (is_temporal) *is_temporal = durative;
+  if (durative) {
     return temporal::load_temporal_task(domain_file, problem_file, warnings).task;
   }
   pddl::FrontEndOptions options;

@@ -81,9 +81,11 @@ struct SemanticCheckReport {
 
 // The task the check compares for a domain/problem pair: the classical task, or for a domain
 // with durative actions its snap-action compilation (planner/temporal/temporal_task.h), whose
-// snap actions are classical actions. Throws what the front ends throw.
+// snap actions are classical actions (then *temporal, if given, is true). Throws what the
+// front ends throw.
 LiftedTask load_checked_task(const std::string& domain_file, const std::string& problem_file,
-                             bool strict = false, std::vector<Diagnostic>* warnings = nullptr);
+                             bool strict = false, std::vector<Diagnostic>* warnings = nullptr,
+                             bool* temporal = nullptr);
 
 // `ground` must be a grounding of `lifted` (planner/ground/grounder.h).
 SemanticCheckReport check_semantics(const LiftedTask& lifted, const GroundTask& ground,
