@@ -12,5 +12,5 @@ if(TARGET fleetplan_pddl AND TARGET fleetplan_ground AND TARGET fleetplan_valida
   # Downward's of ../shared/baselines (skipped when absent), whose reader it shares.
   fleetplan_add_test(search_known_plans_test
     SOURCES known_plans_test.cc ../validate/corpus_check.cc ../validate/plan_mutations.cc
-    LIBS fleetplan_search fleetplan_ground fleetplan_pddl fleetplan_validate)
+    LIBS fleetplan_search fleetplan_ground fleetplan_pddl fleetplan_validate fleetplan_check)
 endif()

@@ -19,6 +19,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "planner/check/instances.h"
 #include "planner/errors.h"
 #include "planner/ground/grounder.h"
 #include "planner/heuristics/relaxation_heuristic.h"
@@ -71,23 +72,16 @@ std::string label(const SuiteInstance& instance) {
   return instance.domain + "/" + fs::path(instance.problem_file).stem().string();
 }
 
-// problems/DOMAIN/NAME.plan with problems/DOMAIN/NAME.pddl and domains/DOMAIN/domain.pddl.
+// The repository's problems (planner/check/instances.h) that have a NAME.plan beside them.
 std::vector<SuiteInstance> repo_instances() {
-  const fs::path root = FLEETPLAN_SOURCE_DIR;
   std::vector<SuiteInstance> out;
-  for (const auto& dir : fs::directory_iterator(root / "problems")) {
-    const fs::path domain_file = root / "domains" / dir.path().filename() / "domain.pddl";
-    if (!dir.is_directory() || !fs::exists(domain_file)) continue;
-    for (const auto& file : fs::directory_iterator(dir.path())) {
-      fs::path problem_file = file.path();
-      problem_file.replace_extension(".pddl");
-      if (file.path().extension() != ".plan" || !fs::exists(problem_file)) continue;
-      out.push_back({dir.path().filename().string(), domain_file.string(), problem_file.string(),
-                     file.path().string()});
-    }
+  for (const check::BenchmarkInstance& i :
+       check::find_instances(FLEETPLAN_SOURCE_DIR, std::numeric_limits<int>::max())) {
+    fs::path plan_file = i.problem_file;
+    plan_file.replace_extension(".plan");
+    if (!fs::exists(plan_file)) continue;
+    out.push_back({i.domain, i.domain_file.string(), i.problem_file.string(), plan_file.string()});
   }
-  std::sort(out.begin(), out.end(),
-            [](const auto& a, const auto& b) { return a.plan_file < b.plan_file; });
   return out;
 }
 
