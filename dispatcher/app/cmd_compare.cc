@@ -59,8 +59,8 @@ int run_compare(const CommandArgs& cmd) {
     std::cout << dispatcher::report_json(scenario, runs).dump(2) << "\n";
   } else {
     std::cout << dispatcher::format_metrics_table(scenario, runs);
-    if (const auto change = dispatcher::wait_change_auction_vs_greedy(runs)) {
-      std::cout << fmt::format("\ntotal waiting time, auction against greedy: {:+.1f}%\n", *change);
+    if (const std::string changes = dispatcher::format_wait_changes(runs); !changes.empty()) {
+      std::cout << "\n" << changes;
     }
   }
   if (!vm.count("no-gantt")) {

@@ -5,6 +5,8 @@ add_library(fleetplan_policies
   auction_round.cc
   hungarian.cc
   auction.cc
+  auction_paper.cc
+  timed_values.cc
   greedy.cc
   optimal_round.cc
 )

@@ -1,40 +1,50 @@
-// The paper's policy: every round is the forward auction of auction_round.h on eq. 9 values.
-
+// The default policy, `auction`: every round is the forward auction of auction_round.h on the
+// time values of timed_values.h (minutes of task completion saved), with prospective rows for
+// busy robots and deferral rows for actions that are not ready. Only real robots' wins are
+// assignments; a prospective robot's or a deferral row's win leaves the action on offer.
 #include "dispatcher/policies/auction_round.h"
-#include "dispatcher/policies/policy.h"
+#include "dispatcher/policies/timed_values.h"
 
 namespace fleetplan::dispatcher {
 namespace {
 
 class AuctionPolicy : public Policy {
  public:
+  explicit AuctionPolicy(const TimedValueOptions& options) : options_(options) {}
   std::string name() const override { return "auction"; }
+  bool plans_ahead() const override { return options_.plan_ahead; }
 
   RoundAssignment allocate(const RoundProblem& problem) override {
-    const Eigen::MatrixXd values = bid_values(problem);
+    const TimedValues timed = timed_values(problem, options_);
+    const AuctionRoundResult result = auction_round(timed.values, problem.epsilon);
+    const int n = static_cast<int>(problem.robots.size());
     RoundAssignment answer;
-    answer.bidders = count_bidders(values);
-    const AuctionRoundResult result = auction_round(values, problem.epsilon);
-    answer.robot_of_action = result.robot_of_action;
+    answer.robot_of_action.assign(problem.actions.size(), -1);
+    for (int j = 0; j < static_cast<int>(problem.actions.size()); ++j) {
+      const int i = result.robot_of_action[j];
+      if (i >= 0 && i < n && !problem.robots[i].prospective) answer.robot_of_action[j] = i;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (!problem.robots[i].prospective && (timed.values.row(i).array() > 0).any())
+        ++answer.bidders;
+    }
     answer.iterations = result.bids;
-    answer.total_value = assignment_value(values, answer.robot_of_action);
+    answer.total_value = assignment_value(timed.values, answer.robot_of_action);
     return answer;
   }
 
  private:
-  static int count_bidders(const Eigen::MatrixXd& values) {
-    int bidders = 0;
-    for (int i = 0; i < values.rows(); ++i) {
-      if ((values.row(i).array() > 0).any()) ++bidders;
-    }
-    return bidders;
-  }
+  TimedValueOptions options_;
 };
 
 }  // namespace
 
+std::unique_ptr<Policy> make_auction_policy(const TimedValueOptions& options) {
+  return std::make_unique<AuctionPolicy>(options);
+}
+
 std::unique_ptr<Policy> make_auction_policy() {
-  return std::make_unique<AuctionPolicy>();
+  return make_auction_policy(TimedValueOptions{});
 }
 
 }  // namespace fleetplan::dispatcher

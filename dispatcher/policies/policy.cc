@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -23,6 +25,25 @@ Eigen::MatrixXd bid_values(const RoundProblem& problem) {
       values(i, j) = c * action.price_base * action.priority - problem.distance(i, j);
     }
   }
+  // The last round of a quiet fleet (nothing would follow it): eq. 9 would leave an action
+  // nobody values positively undone for good while a capable robot idles. There every allowed
+  // pair is shifted by one constant so that the least valued is worth 1: the order of the
+  // values is eq. 9's, and nothing changes in any round that has a next one.
+  if (!problem.may_defer) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < m; ++j) {
+        if (std::isfinite(values(i, j))) lowest = std::min(lowest, values(i, j));
+      }
+    }
+    if (lowest <= 0 && std::isfinite(lowest)) {
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) {
+          if (std::isfinite(values(i, j))) values(i, j) += 1 - lowest;
+        }
+      }
+    }
+  }
   return values;
 }
 
@@ -41,6 +62,7 @@ double assignment_value(const Eigen::MatrixXd& values, const std::vector<int>& r
 
 std::unique_ptr<Policy> make_policy(const std::string& name) {
   if (name == "auction") return make_auction_policy();
+  if (name == "auction-paper") return make_paper_auction_policy();
   if (name == "greedy") return make_greedy_policy();
   if (name == "optimal-round") return make_optimal_round_policy();
   throw std::invalid_argument(
@@ -48,7 +70,7 @@ std::unique_ptr<Policy> make_policy(const std::string& name) {
 }
 
 std::vector<std::string> policy_names() {
-  return {"auction", "greedy", "optimal-round"};
+  return {"auction", "auction-paper", "greedy", "optimal-round"};
 }
 
 }  // namespace fleetplan::dispatcher

@@ -1,5 +1,7 @@
 #include "dispatcher/report/comparison.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,11 +19,26 @@ std::optional<double> percent_change(double reference, double value) {
   return (value - reference) / reference * 100.0;
 }
 
-std::optional<double> wait_change_auction_vs_greedy(const std::vector<SimulationResult>& results) {
-  const SimulationResult* auction = find_policy(results, "auction");
+std::optional<double> wait_change_vs_greedy(const std::vector<SimulationResult>& results,
+                                            const std::string& policy) {
+  const SimulationResult* run = find_policy(results, policy);
   const SimulationResult* greedy = find_policy(results, "greedy");
-  if (!auction || !greedy) return std::nullopt;
-  return percent_change(greedy->metrics.total_wait, auction->metrics.total_wait);
+  if (!run || !greedy) return std::nullopt;
+  return percent_change(greedy->metrics.total_wait, run->metrics.total_wait);
+}
+
+std::optional<double> wait_change_auction_vs_greedy(const std::vector<SimulationResult>& results) {
+  return wait_change_vs_greedy(results, "auction");
+}
+
+std::string format_wait_changes(const std::vector<SimulationResult>& results) {
+  std::string parts;
+  for (const char* policy : {"auction", "auction-paper"}) {
+    if (const auto change = wait_change_vs_greedy(results, policy)) {
+      parts += fmt::format("{}{} {:+.1f}%", parts.empty() ? "" : ", ", policy, *change);
+    }
+  }
+  return parts.empty() ? parts : "total waiting time against greedy: " + parts + "\n";
 }
 
 bool has_emergency_tasks(const SimulationResult& result) {

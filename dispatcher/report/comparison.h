@@ -17,9 +17,15 @@ const SimulationResult* find_policy(const std::vector<SimulationResult>& results
 // measurable against nothing).
 std::optional<double> percent_change(double reference, double value);
 
-// The paper's headline: the auction's total waiting time against greedy's, in percent
-// (the paper reports -80% on experiment 2). nullopt unless both ran and greedy waited.
+// A policy's total waiting time against greedy's, in percent (the paper's headline: -80% for its
+// auction, `auction-paper`, on experiment 2). nullopt unless both ran and greedy waited.
+std::optional<double> wait_change_vs_greedy(const std::vector<SimulationResult>& results,
+                                            const std::string& policy);
 std::optional<double> wait_change_auction_vs_greedy(const std::vector<SimulationResult>& results);
+
+// "total waiting time against greedy: auction -100.0%, auction-paper -81.5%" and a newline, for
+// the auctions that ran; empty if none did (or greedy did not run, or never waited).
+std::string format_wait_changes(const std::vector<SimulationResult>& results);
 
 // Whether any task of the run is an emergency (emergency_response means nothing otherwise).
 bool has_emergency_tasks(const SimulationResult& result);

@@ -106,9 +106,14 @@ json report_json(const Scenario& scenario, const std::vector<SimulationResult>& 
                  {"robots", scenario.robots.size()},
                  {"tasks", scenario.tasks.size()},
                  {"policies", std::move(policies)}};
-  if (const auto change = wait_change_auction_vs_greedy(results)) {
-    report["comparison"] = {{"wait_change_auction_vs_greedy_percent", *change}};
+  json comparison = json::object();
+  if (const auto change = wait_change_vs_greedy(results, "auction")) {
+    comparison["wait_change_auction_vs_greedy_percent"] = *change;
   }
+  if (const auto change = wait_change_vs_greedy(results, "auction-paper")) {
+    comparison["wait_change_auction_paper_vs_greedy_percent"] = *change;
+  }
+  if (!comparison.empty()) report["comparison"] = std::move(comparison);
   return report;
 }
 

@@ -4,7 +4,8 @@
 //    "policies": [{"policy", "total_wait", "makespan", "mean_completion", "emergency_response",
 //                  "deadline_misses", "busy_cv", ..., "robots": [...], "tasks": [...],
 //                  "unfinished": [...]}],
-//    "comparison": {"wait_change_auction_vs_greedy_percent": ...}}   (when both ran)
+//    "comparison": {"wait_change_auction_vs_greedy_percent": ...,
+//                   "wait_change_auction_paper_vs_greedy_percent": ...}}   (those that ran)
 //
 // Times are minutes; a time that does not exist (no deadline, a task never started) is null.
 #pragma once

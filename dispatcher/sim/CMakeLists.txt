@@ -4,6 +4,7 @@ add_library(fleetplan_sim
   result.cc
   simulator.cc
   engine.cc
+  estimates.cc
   execution.cc
   external.cc
   faults.cc

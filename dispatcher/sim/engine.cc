@@ -57,6 +57,7 @@ void Engine::index_task(int t) {
   }
   for (const auto& [pred, succ] : graph.edges) {
     actions_[base + pred].successors.push_back(base + succ);
+    actions_[base + succ].predecessors.push_back(base + pred);
     ++actions_[base + succ].preds_left;
   }
   // Timed orderings: `to`'s start (or end) waits for `from`'s start (or end); see reach_timed.
@@ -107,8 +108,9 @@ SimulationResult Engine::run() {
   bool stopped = false;
   while (true) {
     if (queue_.empty()) {
-      // Quiet fleet, free actions left: one more round; the run ends if nobody takes any.
-      if (open_reps_.empty() || allocation_round() == 0) break;
+      // Quiet fleet, free actions left: one more round, in which nothing may be put off (no
+      // event would follow); the run ends if nobody takes any.
+      if (open_reps_.empty() || allocation_round(false) == 0) break;
       settle(false);
     } else if (queue_.top().kind == QueuedKind::kRobotEvent && !work_left()) {
       break;  // only fleet events are left, and no work they could change (faults.cc)

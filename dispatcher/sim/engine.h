@@ -41,7 +41,8 @@ struct ActionState {
   int task = 0;
   int index = 0;  // within the task
   const Action* action = nullptr;
-  std::vector<int> successors;  // global ids
+  std::vector<int> successors;    // global ids
+  std::vector<int> predecessors;  // global ids
   int preds_left = 0;
   int group_rep = -1;      // global id of the binding group's offered action (self if none)
   std::vector<int> group;  // rep only: every member, topological order, rep first
@@ -118,6 +119,23 @@ struct TaskRun {
   bool from_source = false;  // plan at release: its graph still comes from the task source
   bool temporal = false;     // its graph asks something of the allocation (separation.h)
   std::string reason;        // why it has no actions: "not planned: ..."
+};
+
+// Per-round memo of estimates.cc: an action's expected finish, and the longest chain of
+// durations from it (valid when the stamp is the round's).
+struct Estimate {
+  std::uint64_t stamp = 0;
+  bool done = false;  // false while being estimated (a cycle of the estimate is cut there)
+  double finish = 0;
+  std::uint64_t chain_stamp = 0;
+  double chain = 0;
+};
+
+// A robot's agenda as estimates.cc expects it served: when and where it is free again.
+struct RobotPlan {
+  std::uint64_t stamp = 0;
+  double free_at = 0;
+  Location free_location;
 };
 
 // kOffer: a released task's actions go on offer after its planning latency.
@@ -208,8 +226,22 @@ class Engine {
   void propagate_impossible(std::vector<std::pair<int, std::string>> work);
   bool can_ever_do(int robot, int rep) const;
   double bid_distance(int robot, int action) const;
-  int allocation_round();  // returns the number of assignments made
+  // Returns the number of assignments made. may_defer = false: no prospective or deferral rows
+  // (the last round of a quiet fleet, which nothing would follow).
+  int allocation_round(bool may_defer = true);
   void assign(int robot, int rep);
+
+  // estimates.cc: expected times for policies that value time (policies/timed_values.h)
+  void fill_round_times(RoundProblem& problem);
+  void begin_estimates();
+  double expected_finish(int action);
+  double expected_ready(int action);  // its predecessors all expected done (>= now)
+  double expected_completion(int task);
+  void plan_robot(int robot);
+  double tail_after(int rep);
+  void group_extent(int rep, double* duration, double* distance) const;
+  double travel_minutes(int robot, const Location& from, const Location& to) const;
+  TaskTiming task_timing(int task) const;
 
   // temporal_demands.cc: separation and reserved robots (temporal plans)
   void index_temporal_demands(int task);
@@ -257,6 +289,9 @@ class Engine {
   std::map<std::string, int> capability_ids_;
   std::vector<int> open_reps_;  // offered group representatives, in release order
   std::vector<char> dirty_;     // robots to re-decide after this batch
+  std::uint64_t estimate_stamp_ = 0;
+  std::vector<Estimate> estimates_;  // per action
+  std::vector<RobotPlan> robot_plans_;
   SimulationResult result_;
 };
 

@@ -160,7 +160,7 @@ double Engine::bid_distance(int r, int action) const {
   return scenario_.map.distance(current_location(r), where);
 }
 
-int Engine::allocation_round() {
+int Engine::allocation_round(bool may_defer) {
   const auto started = std::chrono::steady_clock::now();
   open_reps_.erase(
       std::remove_if(open_reps_.begin(), open_reps_.end(),
@@ -170,11 +170,16 @@ int Engine::allocation_round() {
   RoundProblem problem;
   problem.time = now_;
   problem.epsilon = epsilon_;
+  problem.may_defer = may_defer;
   bool emergency_offered = false;
   for (int id : open_reps_) {
     const Task& task = scenario_.tasks[actions_[id].task];
-    problem.actions.push_back(OfferedAction{id, task.is_emergency(), task.price_base,
-                                            static_cast<double>(static_cast<int>(task.priority))});
+    OfferedAction offered;
+    offered.id = id;
+    offered.emergency = task.is_emergency();
+    offered.price_base = task.price_base;
+    offered.priority = static_cast<double>(static_cast<int>(task.priority));
+    problem.actions.push_back(offered);
     emergency_offered = emergency_offered || task.is_emergency();
   }
   std::vector<char> waiting;
@@ -184,10 +189,28 @@ int Engine::allocation_round() {
     if (!run.reserved_for.empty()) continue;  // stays with an action (Action::present)
     const int priority =
         run.target >= 0 ? static_cast<int>(scenario_.tasks[actions_[run.target].task].priority) : 1;
-    const Candidate candidate{r, availability(run.state, priority), !run.agenda.empty()};
+    Candidate candidate;
+    candidate.robot = r;
+    candidate.availability = availability(run.state, priority);
+    candidate.holds_any = !run.agenda.empty();
     if (policy_->considers(candidate, emergency_offered)) {
       problem.robots.push_back(candidate);
       waiting.push_back(run.state == RobotState::kWaiting);
+    }
+  }
+  // Busy robots' next free moments (policies that plan ahead): only robots an event will free -
+  // travelling or executing - so that an action kept for one is offered again when it is.
+  if (may_defer && policy_->plans_ahead()) {
+    for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
+      const RobotRun& run = robots_[r];
+      if (!run.reserved_for.empty() || run.agenda.empty()) continue;
+      if (run.state != RobotState::kTravelling && run.state != RobotState::kExecuting) continue;
+      Candidate candidate;
+      candidate.robot = r;
+      candidate.holds_any = true;
+      candidate.prospective = true;
+      problem.robots.push_back(candidate);
+      waiting.push_back(0);
     }
   }
   const int n = static_cast<int>(problem.robots.size());
@@ -211,11 +234,12 @@ int Engine::allocation_round() {
       problem.distance(i, j) = bid_distance(r, id);
     }
   }
+  fill_round_times(problem);
   const RoundAssignment answer = policy_->allocate(problem);
   int assigned = 0;
   for (int j = 0; j < m; ++j) {
     const int i = answer.robot_of_action[j];
-    if (i < 0) continue;
+    if (i < 0 || problem.robots[i].prospective) continue;  // kept on offer for a busy robot
     // A policy giving one robot two separated actions in a round: the second waits.
     if (separation_blocks(problem.robots[i].robot, problem.actions[j].id)) continue;
     assign(problem.robots[i].robot, problem.actions[j].id);

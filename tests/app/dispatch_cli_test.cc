@@ -48,8 +48,8 @@ TEST(CompareCommand, PaperExperiment2AsJson) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto report = nlohmann::json::parse(run.out);
   EXPECT_EQ(report["scenario"], "paper-exp2");
-  ASSERT_EQ(report["policies"].size(), 3u);
-  for (const char* name : {"auction", "greedy", "optimal-round"}) {
+  ASSERT_EQ(report["policies"].size(), 4u);
+  for (const char* name : {"auction", "auction-paper", "greedy", "optimal-round"}) {
     const auto& p = policy(report, name);
     for (const char* key : {"total_wait", "makespan", "mean_completion", "emergency_response",
                             "deadline_misses", "busy_cv"}) {
@@ -59,12 +59,15 @@ TEST(CompareCommand, PaperExperiment2AsJson) {
     EXPECT_EQ(p["unfinished"].size(), 0u) << name;
     EXPECT_EQ(p["robots"].size(), 5u) << name;
   }
-  // The paper's claim on this experiment: the auction waits far less than greedy.
-  const double auction = policy(report, "auction")["total_wait"];
+  // The paper's claim on this experiment: the auction waits far less than greedy (both auctions).
   const double greedy = policy(report, "greedy")["total_wait"];
-  EXPECT_LT(auction, greedy);
+  EXPECT_LT(policy(report, "auction")["total_wait"].get<double>(), greedy);
+  EXPECT_LT(policy(report, "auction-paper")["total_wait"].get<double>(), greedy);
   ASSERT_TRUE(report.contains("comparison"));
   EXPECT_LT(report["comparison"]["wait_change_auction_vs_greedy_percent"].get<double>(), 0);
+  EXPECT_NEAR(
+      report["comparison"]["wait_change_auction_paper_vs_greedy_percent"].get<double>(), -81.5,
+      0.1);
   // One SVG with a chart per policy.
   const std::string chart = slurp(svg);
   EXPECT_NE(chart.find("data-policy=\"auction\""), std::string::npos);
@@ -76,12 +79,15 @@ TEST(CompareCommand, PaperExperiment1EmergencyGoesToTheWaitingTurtleBotUnderTheA
   const CliRun run = fleetplan("compare '" + kProblems + "paper-exp1.yaml' --json --no-gantt");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto report = nlohmann::json::parse(run.out);
-  // The paper, section 6.1: greedy sends TurtleBot #2, the auction the waiting TurtleBot #1.
+  // The paper, section 6.1: greedy sends TurtleBot #2, the auction the waiting TurtleBot #1
+  // (both auctions).
   EXPECT_EQ(robot_of(policy(report, "greedy"), "2", "go"), "turtlebot2");
-  EXPECT_EQ(robot_of(policy(report, "auction"), "2", "go"), "turtlebot1");
-  // ... which then comes back and finishes task 1.
-  EXPECT_EQ(robot_of(policy(report, "auction"), "1", "carry"), "turtlebot1");
-  EXPECT_EQ(policy(report, "auction")["tasks_done"], 2);
+  for (const char* name : {"auction", "auction-paper"}) {
+    EXPECT_EQ(robot_of(policy(report, name), "2", "go"), "turtlebot1") << name;
+    // ... which then comes back and finishes task 1.
+    EXPECT_EQ(robot_of(policy(report, name), "1", "carry"), "turtlebot1") << name;
+    EXPECT_EQ(policy(report, name)["tasks_done"], 2) << name;
+  }
 }
 
 TEST(CompareCommand, TableShowsThePoliciesSideBySide) {
@@ -89,9 +95,10 @@ TEST(CompareCommand, TableShowsThePoliciesSideBySide) {
   const CliRun run =
       fleetplan("compare '" + kProblems + "paper-exp2.yaml' --gantt '" + svg.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.out.find("auction  greedy  optimal-round"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("auction  auction-paper  greedy  optimal-round"), std::string::npos)
+      << run.out;
   EXPECT_NE(run.out.find("wait vs greedy"), std::string::npos);
-  EXPECT_NE(run.out.find("total waiting time, auction against greedy: "), std::string::npos);
+  EXPECT_NE(run.out.find("total waiting time against greedy: auction "), std::string::npos);
   EXPECT_TRUE(fs::exists(svg));
 }
 

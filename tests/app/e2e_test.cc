@@ -60,16 +60,23 @@ TEST(EndToEndTest, Experiment2PlannedFromPddl) {
     EXPECT_GE(t["planning_seconds"].get<double>(), 0.0);
   }
 
-  const auto& auction = policy(report, "auction");
+  // The paper's method reproduces the paper's figures (-81.5% against greedy; the paper: -80%).
+  const auto& auction = policy(report, "auction-paper");
   const auto& greedy = policy(report, "greedy");
   EXPECT_NEAR(auction["total_wait"].get<double>(), 5.98, 0.01);
   EXPECT_NEAR(greedy["total_wait"].get<double>(), 32.40, 0.01);
   EXPECT_NEAR(auction["makespan"].get<double>(), 56.71, 0.01);
   EXPECT_NEAR(greedy["makespan"].get<double>(), 58.40, 0.01);
-  EXPECT_NEAR(report["comparison"]["wait_change_auction_vs_greedy_percent"].get<double>(), -81.5,
-              0.1);
+  EXPECT_NEAR(report["comparison"]["wait_change_auction_paper_vs_greedy_percent"].get<double>(),
+              -81.5, 0.1);
   EXPECT_EQ(auction["tasks_done"], 10);
   EXPECT_EQ(greedy["tasks_done"], 10);
+  // The default auction (issue 14's targets): at most a fifth of greedy's waiting, a makespan
+  // no longer than greedy's, every task done.
+  const auto& timed = policy(report, "auction");
+  EXPECT_LE(timed["total_wait"].get<double>(), 0.2 * greedy["total_wait"].get<double>());
+  EXPECT_LE(timed["makespan"].get<double>(), greedy["makespan"].get<double>());
+  EXPECT_EQ(timed["tasks_done"], 10);
 
   // Who does what: the arms pick where they reach; only the Fetch reaches tasks 3 and 5.
   EXPECT_EQ(robot_of(auction, "1", "pick"), "ur5_1");
@@ -92,7 +99,7 @@ TEST(EndToEndTest, PlannedGraphsDispatchLikeTheHandWrittenOnes) {
         run_json("run '" + kRoot + "/problems/e2e/paper-" + exp + "-pddl.yaml' --json");
     const auto written = run_json("compare '" + kRoot + "/problems/dispatch/paper-" + exp +
                                   ".yaml' --json --no-gantt");
-    for (const std::string p : {"auction", "greedy", "optimal-round"}) {
+    for (const std::string p : {"auction", "auction-paper", "greedy", "optimal-round"}) {
       SCOPED_TRACE(exp + " " + p);
       EXPECT_DOUBLE_EQ(policy(planned, p)["total_wait"].get<double>(),
                        policy(written, p)["total_wait"].get<double>());
@@ -106,19 +113,24 @@ TEST(EndToEndTest, PlannedGraphsDispatchLikeTheHandWrittenOnes) {
 
 TEST(EndToEndTest, Experiment1TheWaitingTurtleBotServesTheEmergency) {
   const auto report = run_json("run '" + kRoot + "/problems/e2e/paper-exp1-pddl.yaml' --json");
-  const auto& auction = policy(report, "auction");
   const auto& greedy = policy(report, "greedy");
   // The paper: greedy sends TurtleBot #2, the auction the waiting TurtleBot #1 ...
   EXPECT_EQ(robot_of(greedy, "2", "drive"), "turtlebot2");
-  EXPECT_EQ(robot_of(auction, "2", "drive"), "turtlebot1");
-  // ... which comes back and finishes task 1: drive and deliver are one binding group.
-  EXPECT_EQ(robot_of(auction, "1", "drive"), "turtlebot1");
-  EXPECT_EQ(robot_of(auction, "1", "deliver"), "turtlebot1");
-  EXPECT_EQ(robot_of(auction, "1", "load"), "ur5_1");
-  EXPECT_NEAR(auction["total_wait"].get<double>(), 1.00, 0.01);
   EXPECT_NEAR(greedy["total_wait"].get<double>(), 1.71, 0.01);
-  EXPECT_LT(auction["emergency_response"].get<double>(),
-            greedy["emergency_response"].get<double>());
+  for (const char* name : {"auction-paper", "auction"}) {
+    SCOPED_TRACE(name);
+    const auto& auction = policy(report, name);
+    EXPECT_EQ(robot_of(auction, "2", "drive"), "turtlebot1");
+    // ... which comes back and finishes task 1: drive and deliver are one binding group.
+    EXPECT_EQ(robot_of(auction, "1", "drive"), "turtlebot1");
+    EXPECT_EQ(robot_of(auction, "1", "deliver"), "turtlebot1");
+    EXPECT_EQ(robot_of(auction, "1", "load"), "ur5_1");
+    EXPECT_LT(auction["emergency_response"].get<double>(),
+              greedy["emergency_response"].get<double>());
+  }
+  EXPECT_NEAR(policy(report, "auction-paper")["total_wait"].get<double>(), 1.00, 0.01);
+  // The default auction gives UR5 #1 the load when it is ready: only TurtleBot #1 waits.
+  EXPECT_NEAR(policy(report, "auction")["total_wait"].get<double>(), 0.29, 0.01);
 }
 
 TEST(EndToEndTest, DemoPrintsTheComparisonAndWritesTheGanttCharts) {
@@ -126,7 +138,9 @@ TEST(EndToEndTest, DemoPrintsTheComparisonAndWritesTheGanttCharts) {
   const CliRun run = fleetplan("demo --output-dir '" + out.string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("planning: 10 task(s) from PDDL"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("total waiting time, auction against greedy: -81.5%"), std::string::npos);
+  EXPECT_NE(run.out.find("total waiting time against greedy: auction "), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find(", auction-paper -81.5%"), std::string::npos);
   EXPECT_NE(run.out.find("planning: 2 task(s) from PDDL"), std::string::npos);
   for (const char* svg : {"fleetplan-demo.svg", "fleetplan-demo-exp1.svg"}) {
     const std::string text = slurp(out / svg);

@@ -97,15 +97,18 @@ std::vector<Command> run_until_emergency(LiveDispatcher& live) {
 TEST(LiveDispatcherTest, AuctionGivesTheEmergencyToTheWaitingTurtleBot) {
   LiveDispatcher live(exp1_fleet());
   live.release_task(delivery());
+  // The pick is not ready before the approach is done: the arm is given it then, not sent to
+  // wait (the default auction's deferral, docs/allocation.md).
   EXPECT_EQ(lines(live.take_commands()),
             (std::vector<std::string>{"assign turtlebot1 1/approach", "assign turtlebot1 1/carry",
-                                      "assign ur5_1 1/pick", "goto turtlebot1 1/approach"}));
+                                      "goto turtlebot1 1/approach"}));
   live.advance_to(0.461);
   live.arrived("turtlebot1");
   live.advance_to(0.711);
   live.finished("turtlebot1");
   EXPECT_EQ(lines(live.take_commands()),
-            (std::vector<std::string>{"start turtlebot1 1/approach", "start ur5_1 1/pick"}));
+            (std::vector<std::string>{"start turtlebot1 1/approach", "assign ur5_1 1/pick",
+                                      "start ur5_1 1/pick"}));
   live.advance_to(1.0);
   live.release_task(errand());
   EXPECT_EQ(lines(live.take_commands()),
@@ -127,7 +130,7 @@ TEST(LiveDispatcherTest, AuctionGivesTheEmergencyToTheWaitingTurtleBot) {
             (std::vector<std::string>{"start turtlebot1 1/carry", "task_done 1"}));
   const SimulationResult result = live.finish();
   EXPECT_EQ(result.metrics.tasks_done, 2);
-  EXPECT_NEAR(result.metrics.total_wait, 1.0, 1e-9);  // TurtleBot #1 0.289 + UR5 #1 0.711
+  EXPECT_NEAR(result.metrics.total_wait, 0.289, 1e-9);  // TurtleBot #1; UR5 #1 never waits
 }
 
 TEST(LiveDispatcherTest, GreedySendsTheIdleTurtleBotBecauseTheWaitingOneIsLocked) {

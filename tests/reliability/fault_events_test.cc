@@ -30,14 +30,15 @@ double executed(const SimulationResult& result, const std::string& robot, Segmen
   return total;
 }
 
-// Runs under every policy and checks the invariants; returns the auction's run.
+// Runs under every policy and checks the invariants; returns the paper's auction's run (the
+// timelines below are worked out by hand on eq. 9's decisions).
 SimulationResult run_checked(const Scenario& scenario) {
   SimulationResult auction;
-  for (const char* policy : {"auction", "greedy", "optimal-round"}) {
+  for (const char* policy : {"auction", "auction-paper", "greedy", "optimal-round"}) {
     SimulationResult result = run(scenario, policy);
     const auto problems = check_invariants(scenario, result);
     EXPECT_TRUE(problems.empty()) << policy << ": " << problems.front();
-    if (std::string(policy) == "auction") auction = std::move(result);
+    if (std::string(policy) == "auction-paper") auction = std::move(result);
   }
   return auction;
 }

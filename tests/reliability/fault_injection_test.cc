@@ -137,7 +137,7 @@ TEST_P(FaultInjection, NothingIsLostAndTheInvariantsHold) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, FaultInjection,
-                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"), policy_test_name);
 
 }  // namespace
 }  // namespace fleetplan::dispatcher

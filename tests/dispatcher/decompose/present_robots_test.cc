@@ -111,7 +111,7 @@ TEST_P(PresentRobotsRun, SecondRobotStaysAtTheMachine) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, PresentRobotsRun,
-                         ::testing::Values("auction", "greedy", "optimal-round"),
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"),
                          [](const auto& param) {
                            std::string name = param.param;
                            for (char& c : name) c = c == '-' ? '_' : c;

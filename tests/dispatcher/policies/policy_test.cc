@@ -8,15 +8,32 @@
 namespace fleetplan::dispatcher {
 namespace {
 
+OfferedAction offered(int id, bool emergency, double price_base, double priority) {
+  OfferedAction action;
+  action.id = id;
+  action.emergency = emergency;
+  action.price_base = price_base;
+  action.priority = priority;
+  return action;
+}
+
+Candidate candidate(int robot, Availability availability, bool holds_any) {
+  Candidate c;
+  c.robot = robot;
+  c.availability = availability;
+  c.holds_any = holds_any;
+  return c;
+}
+
 // Three robots (Available, InNormal, InEmergency) and two actions (normal, emergency), all
 // capable except robot 0 on action 1; c = 0.5, price_base 10, d = 1 everywhere.
 RoundProblem three_by_two() {
   RoundProblem problem;
   problem.epsilon = 0.25;
-  problem.actions = {OfferedAction{0, false, 10, 1}, OfferedAction{1, true, 10, 2}};
-  problem.robots = {Candidate{0, Availability::kAvailable, false},
-                    Candidate{1, Availability::kInNormal, true},
-                    Candidate{2, Availability::kInEmergency, true}};
+  problem.actions = {offered(0, false, 10, 1), offered(1, true, 10, 2)};
+  problem.robots = {candidate(0, Availability::kAvailable, false),
+                    candidate(1, Availability::kInNormal, true),
+                    candidate(2, Availability::kInEmergency, true)};
   problem.suitability = Eigen::MatrixXd::Constant(3, 2, 0.5);
   problem.suitability(0, 1) = 0;
   problem.distance = Eigen::MatrixXd::Constant(3, 2, 1.0);
@@ -33,8 +50,8 @@ TEST(BidValuesTest, Equation9UnderBidderRules) {
   EXPECT_TRUE(std::isinf(v(2, 1)));
 }
 
-TEST(PolicyTest, AuctionGivesTheEmergencyToTheInNormalRobot) {
-  auto auction = make_policy("auction");
+TEST(PolicyTest, PaperAuctionGivesTheEmergencyToTheInNormalRobot) {
+  auto auction = make_policy("auction-paper");
   const RoundAssignment answer = auction->allocate(three_by_two());
   EXPECT_EQ(answer.robot_of_action, (std::vector<int>{0, 1}));
   EXPECT_DOUBLE_EQ(answer.total_value, 4 + 9);
@@ -65,7 +82,8 @@ TEST(PolicyTest, GreedyTakesTheNearestFreeCapableRobot) {
 }
 
 TEST(PolicyTest, NamesAndUnknownPolicy) {
-  EXPECT_EQ(policy_names(), (std::vector<std::string>{"auction", "greedy", "optimal-round"}));
+  EXPECT_EQ(policy_names(),
+            (std::vector<std::string>{"auction", "auction-paper", "greedy", "optimal-round"}));
   for (const std::string& name : policy_names()) EXPECT_EQ(make_policy(name)->name(), name);
   EXPECT_THROW(make_policy("lottery"), std::invalid_argument);
 }

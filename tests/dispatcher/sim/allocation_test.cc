@@ -13,7 +13,7 @@ using namespace testing;
 
 // Task A at 0: the arm picks at (0,0) for 10 min, then a move at (2,0) (1 min). Task B at 3: a
 // move at (2,2) (2 min). near at (0,0), far at (10,0).
-// Auction: near wins A's move (d 2 vs 8), arrives at 2 and waits. At 3 it is waiting, so
+// The paper's auction (auction-paper): near wins A's move (d 2 vs 8), arrives at 2 and waits. At 3 it is waiting, so
 // Available: it wins B (v = 10 - 2 against 10 - 8.25), travels 3..5, executes 5..7, returns
 // 7..9, waits 9..10 for the pick, executes 10..11. Its waiting time: (2..3) + (9..10) = 2.
 // Greedy: near is locked while it waits (2..10: 8 min); far serves B: 3..11.25, then 11.25..13.25.
@@ -26,9 +26,9 @@ Scenario waiting_robot_scenario() {
   return scenario;
 }
 
-TEST(AllocationTest, AuctionLetsAWaitingRobotTakeOtherWork) {
+TEST(AllocationTest, PaperAuctionLetsAWaitingRobotTakeOtherWork) {
   const Scenario scenario = waiting_robot_scenario();
-  const SimulationResult result = run(scenario, "auction");
+  const SimulationResult result = run(scenario, "auction-paper");
   EXPECT_TRUE(check_invariants(scenario, result).empty());
   EXPECT_EQ(outcome(result, "B", "go").robot, "near");
   EXPECT_DOUBLE_EQ(outcome(result, "B", "go").start, 5);
@@ -57,7 +57,7 @@ TEST(AllocationTest, WaitingRobotTakesOnlyReadyActions) {
   scenario.robots.push_back(arm("arm2", 2, 3, 1.5));
   scenario.tasks[1] =
       task("C", 3, {act("pick", "pick", 2, 3, 10), act("go", "move", 2, 2, 2)}, {{0, 1}});
-  const SimulationResult result = run(scenario, "auction");
+  const SimulationResult result = run(scenario, "auction-paper");
   EXPECT_TRUE(check_invariants(scenario, result).empty());
   EXPECT_EQ(outcome(result, "C", "go").robot, "far");
   EXPECT_EQ(outcome(result, "A", "move").robot, "near");

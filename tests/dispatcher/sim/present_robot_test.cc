@@ -155,7 +155,7 @@ TEST_P(PresentRobot, ReservedRobotLeavesBeforeTheLoad) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, PresentRobot,
-                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"), policy_test_name);
 
 }  // namespace
 }  // namespace fleetplan::dispatcher

@@ -45,7 +45,7 @@ TEST_P(RandomInvariants, HoldOnRandomScenarios) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, RandomInvariants,
-                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"), policy_test_name);
 
 }  // namespace
 }  // namespace fleetplan::dispatcher

@@ -154,7 +154,7 @@ TEST_P(Separated, PreemptedHalfStillBlocks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, Separated,
-                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"), policy_test_name);
 
 // Which pairs are separated: required concurrency (also through a third action), not a plain
 // sequence, not a single start -> start ordering.

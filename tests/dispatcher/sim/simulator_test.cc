@@ -175,7 +175,7 @@ TEST_P(EveryPolicy, Deterministic) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, EveryPolicy,
-                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"), policy_test_name);
 
 TEST(SimulatorTest, UnknownPolicyThrows) {
   Scenario scenario;

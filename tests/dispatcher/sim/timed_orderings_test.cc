@@ -181,7 +181,7 @@ TEST(TimedOrderingsTest, OutOfRangeIsRejected) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, TimedOrderings,
-                         ::testing::Values("auction", "greedy", "optimal-round"), policy_test_name);
+                         ::testing::Values("auction", "auction-paper", "greedy", "optimal-round"), policy_test_name);
 
 }  // namespace
 }  // namespace fleetplan::dispatcher

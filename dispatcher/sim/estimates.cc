@@ -1,0 +1,244 @@
+// Expected times for policies that value time (policies/timed_values.h): when each action is
+// expected to finish, when each robot is expected to be free and where, and the per-pair times
+// of a RoundProblem (arrival, span, the delay a win causes to held work).
+//
+// The estimates follow the agendas as the robots will serve them if nothing changes: a robot
+// ends its current action (started: its start plus what remained; travelling: on arrival plus
+// the duration), then its other held actions in agenda order, each after the trip there at its
+// speed and not before the action's predecessors are expected done. An action nobody holds is
+// expected to be done its duration after its predecessors (optimistic: nobody travels). Where
+// two robots' agendas wait on each other (a cycle of the estimate, not of the plan), the action
+// met the second time is taken as starting when its predecessors are done.
+//
+// Estimates are memoised per round (estimate_stamp_): a round costs time in what it looks at,
+// not in the whole history of the run.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dispatcher/sim/engine.h"
+
+namespace fleetplan::dispatcher::sim_detail {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+double Engine::travel_minutes(int r, const Location& from, const Location& to) const {
+  const Robot& robot = scenario_.robots[r];
+  if (robot.is_fixed()) return 0;
+  return scenario_.map.distance(from, to) / robot.speed;
+}
+
+TaskTiming Engine::task_timing(int t) const {
+  const Task& task = scenario_.tasks[t];
+  return TaskTiming{task.release, task.deadline, task.is_emergency()};
+}
+
+void Engine::begin_estimates() {
+  ++estimate_stamp_;
+  estimates_.resize(actions_.size());
+  robot_plans_.resize(robots_.size());
+}
+
+double Engine::expected_ready(int a) {
+  double ready = now_;
+  for (int p : actions_[a].predecessors) ready = std::max(ready, expected_finish(p));
+  return ready;
+}
+
+double Engine::expected_finish(int a) {
+  const ActionState& state = actions_[a];
+  if (state.status == ActionStatus::kDone) return state.end;
+  Estimate& memo = estimates_[a];
+  if (memo.stamp == estimate_stamp_) {
+    if (memo.done) return memo.finish;
+    // Met again while being estimated: a cycle of the estimate, broken here.
+    return now_ + state.remaining;
+  }
+  memo.stamp = estimate_stamp_;
+  memo.done = false;
+  double finish = 0;
+  if (state.status == ActionStatus::kHeld && state.robot >= 0 && may_serve(state.robot)) {
+    plan_robot(state.robot);
+    finish = estimates_[a].done ? estimates_[a].finish : expected_ready(a) + state.remaining;
+  } else {
+    finish = expected_ready(a) + state.remaining;
+  }
+  estimates_[a].finish = finish;
+  estimates_[a].done = true;
+  return finish;
+}
+
+// The robot's agenda as it would serve it: sets each held action's expected finish and the
+// robot's expected free time and place.
+void Engine::plan_robot(int r) {
+  RobotPlan& plan = robot_plans_[r];
+  if (plan.stamp == estimate_stamp_) return;
+  plan.stamp = estimate_stamp_;
+  const RobotRun& robot = robots_[r];
+  double t = now_;
+  Location at = current_location(r);
+  const auto set = [&](int a, double finish) {
+    Estimate& memo = estimates_[a];
+    memo.stamp = estimate_stamp_;
+    memo.finish = finish;
+    memo.done = true;
+  };
+  int current = -1;
+  if (robot.target >= 0 && actions_[robot.target].robot == r &&
+      actions_[robot.target].status == ActionStatus::kHeld) {
+    current = robot.target;
+    const ActionState& state = actions_[current];
+    if (robot.state == RobotState::kExecuting) {
+      t = state.holding ? now_ : std::max(now_, robot.exec_start + state.remaining);
+    } else {
+      double arrive = now_;
+      if (robot.state == RobotState::kTravelling) arrive = std::max(now_, robot.arrive);
+      estimates_[current].stamp = estimate_stamp_;  // a cycle through it falls back
+      estimates_[current].done = false;
+      t = std::max(arrive, expected_ready(current)) + state.remaining;
+    }
+    at = state.action->location;
+    set(current, t);
+  } else if (robot.state == RobotState::kTravelling) {
+    t = std::max(now_, robot.arrive);
+    at = robot.destination;
+  }
+  for (int a : robot.agenda) {
+    if (a == current) continue;
+    const ActionState& state = actions_[a];
+    estimates_[a].stamp = estimate_stamp_;
+    estimates_[a].done = false;
+    const double arrive = t + travel_minutes(r, at, state.action->location);
+    t = std::max(arrive, expected_ready(a)) + state.remaining;
+    at = state.action->location;
+    set(a, t);
+  }
+  plan.free_at = t;
+  plan.free_location = at;
+}
+
+// Minutes of work after the binding group `rep` stands for: the longest chain of durations
+// through the actions that depend on a member and are not members themselves.
+double Engine::tail_after(int rep) {
+  const std::vector<int>& group = actions_[rep].group;
+  // Longest chain from an action (its own duration included), memoised in the estimates.
+  const auto chain = [&](auto&& self, int a) -> double {
+    Estimate& memo = estimates_[a];
+    if (memo.chain_stamp == estimate_stamp_) return memo.chain;
+    double longest = 0;
+    for (int s : actions_[a].successors) longest = std::max(longest, self(self, s));
+    memo.chain_stamp = estimate_stamp_;
+    memo.chain = actions_[a].remaining + longest;
+    return memo.chain;
+  };
+  double tail = 0;
+  for (int member : group) {
+    for (int s : actions_[member].successors) {
+      if (actions_[s].group_rep == rep) continue;
+      tail = std::max(tail, chain(chain, s));
+    }
+  }
+  return tail;
+}
+
+// Expected completion of a task: the latest expected finish of its actions not done.
+double Engine::expected_completion(int t) {
+  double completion = now_;
+  for (int a : tasks_[t].actions) {
+    if (actions_[a].status == ActionStatus::kImpossible) continue;
+    completion = std::max(completion, expected_finish(a));
+  }
+  return completion;
+}
+
+// The group's durations, and the distance travelled between its members in order.
+void Engine::group_extent(int rep, double* duration, double* distance) const {
+  *duration = 0;
+  *distance = 0;
+  const std::vector<int>& group = actions_[rep].group;
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    *duration += actions_[group[k]].remaining;
+    if (k > 0) {
+      *distance += scenario_.map.distance(actions_[group[k - 1]].action->location,
+                                          actions_[group[k]].action->location);
+    }
+  }
+}
+
+// The times of the round problem for the policies that value time: per action its ready time,
+// task and tail; per robot its free time and held work; per pair arrival, span and delay.
+void Engine::fill_round_times(RoundProblem& problem) {
+  begin_estimates();
+  const int n = static_cast<int>(problem.robots.size());
+  const int m = static_cast<int>(problem.actions.size());
+  std::vector<double> group_duration(m), group_distance(m);
+  for (int j = 0; j < m; ++j) {
+    OfferedAction& offered = problem.actions[j];
+    const int id = offered.id;
+    offered.task = task_timing(actions_[id].task);
+    offered.ready = expected_ready(id);
+    offered.tail = tail_after(id);
+    group_extent(id, &group_duration[j], &group_distance[j]);
+  }
+  problem.arrival.setConstant(n, m, kInfinity);
+  problem.span.setZero(n, m);
+  problem.delay.setZero(n, m);
+  for (int i = 0; i < n; ++i) {
+    Candidate& candidate = problem.robots[i];
+    const int r = candidate.robot;
+    const Robot& robot = scenario_.robots[r];
+    const RobotRun& run = robots_[r];
+    // Where it would leave from, and when.
+    Location from = current_location(r);
+    double leave = now_;
+    double road_rest = 0;  // a road map trip it must finish first (minutes)
+    if (candidate.prospective) {
+      plan_robot(r);
+      leave = robot_plans_[r].free_at;
+      from = robot_plans_[r].free_location;
+    } else if (run.state == RobotState::kTravelling && scenario_.map.is_road_map()) {
+      road_rest = std::max(0.0, run.arrive - now_);
+      from = run.destination;
+    }
+    candidate.free_at = leave;
+    // The held work a win puts off: a waiting robot's action, or the one an emergency preempts.
+    int held = -1;
+    if (!candidate.prospective && run.target >= 0 && actions_[run.target].robot == r) {
+      held = run.target;
+      candidate.displaces = true;
+      candidate.displaced_task = task_timing(actions_[held].task);
+      candidate.displaced_completion = expected_completion(actions_[held].task);
+    }
+    const double speed = robot.is_fixed() ? 0 : robot.speed;
+    for (int j = 0; j < m; ++j) {
+      if (problem.suitability(i, j) <= 0) continue;
+      const int id = problem.actions[j].id;
+      const Location& where = actions_[id].action->location;
+      double arrival = leave + road_rest + travel_minutes(r, from, where);
+      const bool after_held =
+          !candidate.prospective && run.state == RobotState::kExecuting && held >= 0 && !ready(id);
+      if (after_held) {
+        // An executing robot is preempted only for a ready emergency: it finishes first.
+        arrival = expected_finish(held) + travel_minutes(r, actions_[held].action->location, where);
+      }
+      problem.arrival(i, j) = arrival;
+      problem.span(i, j) = group_duration[j] + (speed > 0 ? group_distance[j] / speed : 0);
+      if (held >= 0 && !after_held) {
+        const int last = actions_[id].group.back();
+        const double back = std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +
+                            travel_minutes(r, actions_[last].action->location,
+                                           actions_[held].action->location);
+        // The held action would have started at its ready time (a waiting robot is there), or
+        // goes on now (an executing one is paused).
+        const double would_start =
+            run.state == RobotState::kExecuting ? now_ : std::max(now_, expected_ready(held));
+        problem.delay(i, j) = std::max(0.0, back - would_start);
+      }
+    }
+  }
+}
+
+}  // namespace fleetplan::dispatcher::sim_detail
