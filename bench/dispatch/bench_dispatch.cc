@@ -21,6 +21,7 @@
 #include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/hungarian.h"
 #include "dispatcher/policies/policy.h"
+#include "dispatcher/policies/timed_values.h"
 #include "dispatcher/sim/simulator.h"
 #include "random_fleet.h"
 
@@ -73,6 +74,40 @@ void simulations(const std::vector<int>& fleet_sizes, const std::vector<int>& ta
         std::cout.flush();
       }
     }
+  }
+}
+
+// The default auction's whole round (timed_values + auction_round) on random_timed_round(),
+// against the Hungarian method on the same values; rows = robots + deferral rows.
+void timed_rounds(const std::vector<std::pair<int, int>>& shapes, int repeats) {
+  fmt::print("\ntimed values (the default auction's round: values and auction)\n");
+  fmt::print("{:>6} {:>7} {:>6} {:>11} {:>11} {:>8} {:>13} {:>9} {:>12}\n", "robots", "actions",
+             "rows", "auction ms", "(cpu ms)", "bids", "hungarian ms", "gap", "rows*epsilon");
+  const auto policy = make_auction_policy();
+  for (const auto& [n, m] : shapes) {
+    double best = 1e9, cpu_best = 1e9, hungarian_best = 1e9, gap = 0;
+    int bids = 0, rows = 0;
+    for (int k = 0; k < repeats; ++k) {
+      const RoundProblem problem = bench::random_timed_round(n, m, 100 + k);
+      auto start = std::chrono::steady_clock::now();
+      double cpu = cpu_seconds();
+      const RoundAssignment answer = policy->allocate(problem);
+      cpu_best = std::min(cpu_best, cpu_seconds() - cpu);
+      best = std::min(best, seconds_since(start));
+      const TimedValues timed = timed_values(problem);
+      const AuctionRoundResult auction = auction_round(timed.values, problem.epsilon);
+      start = std::chrono::steady_clock::now();
+      double optimum = 0;
+      optimal_round(timed.values, &optimum);
+      hungarian_best = std::min(hungarian_best, seconds_since(start));
+      gap = std::max(gap, optimum - assignment_value(timed.values, auction.robot_of_action));
+      bids = std::max(bids, answer.iterations);
+      rows = static_cast<int>(timed.values.rows());
+    }
+    fmt::print("{:>6} {:>7} {:>6} {:>11.2f} {:>11.2f} {:>8} {:>13.2f} {:>9.4f} {:>12.4f}\n", n,
+               m, rows, 1e3 * best, 1e3 * cpu_best, bids, 1e3 * hungarian_best, gap,
+               rows / (n + 1.0));
+    std::cout.flush();
   }
 }
 
@@ -144,6 +179,7 @@ int main(int argc, char** argv) {
         {50, 50}, {200, 200}, {200, 1000}, {1000, 200}, {1000, 1000}};
     rounds(shapes, repeats, 0);
     rounds(shapes, repeats, 50);
+    timed_rounds(shapes, repeats);
   }
   return 0;
 }

@@ -113,4 +113,68 @@ Eigen::MatrixXd random_round_values(int robots, int actions, std::uint64_t seed,
   return values;
 }
 
+RoundProblem random_timed_round(int robots, int actions, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double side = map_side(std::max(robots, actions));
+  std::uniform_real_distribution<double> coordinate(0, side);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::exponential_distribution<double> duration(1 / kMeanDuration);
+  RoundProblem problem;
+  problem.time = 100;
+  problem.epsilon = 1.0 / (robots + 1);
+  std::vector<Point> robot_at(robots), action_at(actions);
+  for (Point& p : robot_at) p = {coordinate(rng), coordinate(rng)};
+  for (Point& p : action_at) p = {coordinate(rng), coordinate(rng)};
+  for (int i = 0; i < robots; ++i) {
+    Candidate robot;
+    robot.robot = i;
+    const double kind = unit(rng);
+    if (kind < 0.2) {
+      robot.prospective = true;
+      robot.holds_any = true;
+      robot.free_at = problem.time + 15 * unit(rng);
+    } else {
+      robot.free_at = problem.time;
+      if (kind < 0.3) {  // waiting at held work: a win puts it off
+        robot.holds_any = true;
+        robot.displaces = true;
+        robot.displaced_task.release = problem.time - 20 * unit(rng);
+        robot.displaced_completion = problem.time + 5 + 10 * unit(rng);
+      }
+    }
+    problem.robots.push_back(robot);
+  }
+  for (int j = 0; j < actions; ++j) {
+    OfferedAction action;
+    action.id = j;
+    action.emergency = unit(rng) < 0.1;
+    action.priority = action.emergency ? 2 : 1;
+    action.price_base = kPriceBase;
+    action.task.emergency = action.emergency;
+    action.task.release = problem.time - 30 * unit(rng);
+    if (unit(rng) < 0.5) action.task.deadline = problem.time + 10 + 50 * unit(rng);
+    action.ready = unit(rng) < 0.25 ? problem.time + 10 * unit(rng) : problem.time;
+    action.tail = 10 * unit(rng);
+    problem.actions.push_back(action);
+  }
+  problem.suitability.resize(robots, actions);
+  problem.distance.resize(robots, actions);
+  problem.arrival.resize(robots, actions);
+  problem.span.resize(robots, actions);
+  problem.delay.setZero(robots, actions);
+  std::vector<double> durations(actions);
+  for (double& d : durations) d = duration(rng);
+  for (int i = 0; i < robots; ++i) {
+    for (int j = 0; j < actions; ++j) {
+      const double d = euclidean(robot_at[i], action_at[j]);
+      problem.suitability(i, j) = 0.5 + 0.5 * unit(rng);
+      problem.distance(i, j) = d;
+      problem.arrival(i, j) = problem.robots[i].free_at + d / kSpeed;
+      problem.span(i, j) = durations[j];
+      if (problem.robots[i].displaces) problem.delay(i, j) = 2 * d / kSpeed + durations[j];
+    }
+  }
+  return problem;
+}
+
 }  // namespace fleetplan::dispatcher::bench

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "dispatcher/model/scenario.h"
+#include "dispatcher/policies/policy.h"
 
 namespace fleetplan::dispatcher::bench {
 
@@ -27,5 +28,12 @@ Scenario random_fleet(const RandomFleetOptions& options);
 // robots (most pairs too far to be worth anything, as in a large fleet); a small side (e.g. 50)
 // makes every value positive, the hardest case for the auction.
 Eigen::MatrixXd random_round_values(int robots, int actions, std::uint64_t seed, double side = 0);
+
+// A whole round problem with the times the default auction values (policies/timed_values.h) on
+// the map of random_fleet(): robots free now (a few waiting at held work) and a fifth busy ones
+// (prospective rows, free within 15 minutes); a quarter of the actions not ready for up to 10
+// minutes, durations of about 5 minutes, tails up to 10, deadlines 10-60 minutes ahead on half of
+// them, 10 % emergencies; every robot capable of every action. Time of the round: 100.
+RoundProblem random_timed_round(int robots, int actions, std::uint64_t seed);
 
 }  // namespace fleetplan::dispatcher::bench

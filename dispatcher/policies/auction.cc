@@ -2,6 +2,8 @@
 // time values of timed_values.h (minutes of task completion saved), with prospective rows for
 // busy robots and deferral rows for actions that are not ready. Only real robots' wins are
 // assignments; a prospective robot's or a deferral row's win leaves the action on offer.
+#include <algorithm>
+
 #include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/timed_values.h"
 
@@ -23,6 +25,7 @@ class AuctionPolicy : public Policy {
     for (int j = 0; j < static_cast<int>(problem.actions.size()); ++j) {
       const int i = result.robot_of_action[j];
       if (i >= 0 && i < n && !problem.robots[i].prospective) answer.robot_of_action[j] = i;
+      if (i >= n) answer.wake_at = std::min(answer.wake_at, timed.wake[i - n]);  // put off
     }
     for (int i = 0; i < n; ++i) {
       if (!problem.robots[i].prospective && (timed.values.row(i).array() > 0).any())

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,6 +95,9 @@ struct RoundAssignment {
   int bidders = 0;                   // robots that were allowed to bid on something
   int iterations = 0;                // bids (auction) or augmentations (optimal-round)
   double total_value = 0;            // sum of v_ij over the assignments made
+  // A policy that put actions off until a later moment (the default auction's deferral) asks for
+  // a round then: the simulator runs one at this time if nothing else happens before.
+  double wake_at = std::numeric_limits<double>::infinity();
 };
 
 class Policy {

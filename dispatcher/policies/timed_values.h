@@ -21,15 +21,20 @@
 // - prospective robots (Candidate::prospective): a busy robot's next free moment. If it wins,
 //   the action stays on offer - it is expected to be done sooner by that robot once free than by
 //   anyone free now;
-// - a deferral row per action that is not ready: the option of assigning it when its
-//   predecessors are done, at C = ready_j + the fastest free robot's travel + span + tail, with
-//   no robot waiting for it meanwhile.
+// - a deferral row per action that is not ready: the option of deciding again at the moment
+//   the fastest robot free now would have to leave to arrive when the action is ready
+//   (wake_j = ready_j - travel, if that is more than wake_minutes away), with nobody waiting
+//   meanwhile: C = ready_j + span + tail. It is worth what going now would waste in waiting; if
+//   it wins, the policy asks for a round at wake_j (RoundAssignment::wake_at).
 // Rows are the candidates first, then the deferral rows (TimedValues::deferred_action).
 // Not allowed: -infinity (the bidder rules of the paper: InNormal robots only on emergency
 // actions, InEmergency ones on nothing, no pair with suitability 0).
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "dispatcher/policies/policy.h"
@@ -51,11 +56,15 @@ struct TimedValueOptions {
   double lateness_weight = 2;   // extra cost per minute past the deadline
   double miss_penalty = 20;     // minutes of cost for finishing past the deadline at all
   double aging_minutes = 60;    // a task's weight doubles this long after its release
+  double wake_minutes = 0.05;   // no deferral for a decision due sooner than this
+  // Each action is valued by its best this many candidates only (0: all of them).
+  double candidates_per_action = 16;
 };
 
 struct TimedValues {
   Eigen::MatrixXd values;            // (candidates + deferral rows) x actions
   std::vector<int> deferred_action;  // per deferral row (after the candidates): its action
+  std::vector<double> wake;          // per deferral row: when to decide again
   double horizon = 0;                // T
 };
 
@@ -67,5 +76,13 @@ double completion_cost(const TaskTiming& task, double completion, double now,
 double task_weight(const TaskTiming& task, double now, const TimedValueOptions& options);
 
 std::unique_ptr<Policy> make_auction_policy(const TimedValueOptions& options);
+
+// The parts of TimedValueOptions by name ("plan_ahead", ..., "completion") and the weights
+// ("emergency_weight", ...): sets one from text ("true"/"false"/"on"/"off", or a number).
+// Throws std::invalid_argument naming the known keys for an unknown one or a bad value.
+void set_timed_value_option(TimedValueOptions& options, const std::string& key,
+                            const std::string& value);
+// The ablation: the default options with one part switched off, named "-<part>".
+std::vector<std::pair<std::string, TimedValueOptions>> timed_value_ablation();
 
 }  // namespace fleetplan::dispatcher

@@ -14,7 +14,8 @@ Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool 
     : scenario_(scenario),
       options_(options),
       external_(external_execution),
-      policy_(make_policy(options.policy)) {
+      policy_(options.policy == "auction" ? make_auction_policy(options.auction)
+                                          : make_policy(options.policy)) {
   const int fleet = static_cast<int>(scenario_.robots.size());
   epsilon_ = scenario_.auction.epsilon > 0 ? scenario_.auction.epsilon : 1.0 / (fleet + 1);
   robots_.resize(fleet);
@@ -101,6 +102,7 @@ void Engine::index_task(int t) {
 }
 
 void Engine::push(double time, QueuedKind kind, int index, std::uint64_t token) {
+  if (kind == QueuedKind::kWake) ++wakes_in_queue_;
   queue_.push(QueuedEvent{time, kind, index, token, seq_++});
 }
 
@@ -141,6 +143,7 @@ bool Engine::process_batch() {
   while (!queue_.empty() && queue_.top().time == time) {
     const QueuedEvent event = queue_.top();
     queue_.pop();
+    if (event.kind == QueuedKind::kWake) --wakes_in_queue_;
     switch (event.kind) {
       case QueuedKind::kRelease:
         release(event.index);
@@ -151,10 +154,18 @@ bool Engine::process_batch() {
         trigger = true;
         break;
       case QueuedKind::kArrive:
-        if (event.token == robots_[event.index].token) arrive(event.index);
+        if (event.token == robots_[event.index].token) {
+          arrive(event.index);
+          // A robot that plans ahead may have been promised work for when it is free: if it
+          // waits on arrival, it is (simulator.h).
+          trigger = trigger || policy_->plans_ahead();
+        }
         break;
       case QueuedKind::kRobotEvent:
         apply_fleet_event(event.index);
+        trigger = true;
+        break;
+      case QueuedKind::kWake:
         trigger = true;
         break;
       case QueuedKind::kFinish:

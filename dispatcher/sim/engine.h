@@ -140,7 +140,15 @@ struct RobotPlan {
 
 // kOffer: a released task's actions go on offer after its planning latency.
 // kRobotEvent: a scenario fleet event (index into scenario_.events), after the rest of its batch.
-enum class QueuedKind { kFinish = 0, kArrive = 1, kRelease = 2, kOffer = 3, kRobotEvent = 4 };
+// kWake: a round the policy asked for (RoundAssignment::wake_at).
+enum class QueuedKind {
+  kFinish = 0,
+  kArrive = 1,
+  kRelease = 2,
+  kOffer = 3,
+  kRobotEvent = 4,
+  kWake = 5
+};
 
 struct QueuedEvent {
   double time = 0;
@@ -238,6 +246,7 @@ class Engine {
   double expected_ready(int action);  // its predecessors all expected done (>= now)
   double expected_completion(int task);
   void plan_robot(int robot);
+  double earliest_arrival(int action);
   double tail_after(int rep);
   void group_extent(int rep, double* duration, double* distance) const;
   double travel_minutes(int robot, const Location& from, const Location& to) const;
@@ -289,6 +298,8 @@ class Engine {
   std::map<std::string, int> capability_ids_;
   std::vector<int> open_reps_;  // offered group representatives, in release order
   std::vector<char> dirty_;     // robots to re-decide after this batch
+  double wake_queued_ = -1;  // the latest kWake in the queue (no second one before it)
+  int wakes_in_queue_ = 0;
   std::uint64_t estimate_stamp_ = 0;
   std::vector<Estimate> estimates_;  // per action
   std::vector<RobotPlan> robot_plans_;

@@ -5,8 +5,9 @@
 // The estimates follow the agendas as the robots will serve them if nothing changes: a robot
 // ends its current action (started: its start plus what remained; travelling: on arrival plus
 // the duration), then its other held actions in agenda order, each after the trip there at its
-// speed and not before the action's predecessors are expected done. An action nobody holds is
-// expected to be done its duration after its predecessors (optimistic: nobody travels). Where
+// speed and not before the action's predecessors are expected done. An action on offer is
+// expected to start when its predecessors are done and the first robot able to do it could be
+// there (each from the end of its agenda), and to take its duration. Where
 // two robots' agendas wait on each other (a cycle of the estimate, not of the plan), the action
 // met the second time is taken as starting when its predecessors are done.
 //
@@ -63,12 +64,29 @@ double Engine::expected_finish(int a) {
   if (state.status == ActionStatus::kHeld && state.robot >= 0 && may_serve(state.robot)) {
     plan_robot(state.robot);
     finish = estimates_[a].done ? estimates_[a].finish : expected_ready(a) + state.remaining;
+  } else if (state.status == ActionStatus::kOpen) {
+    finish = std::max(expected_ready(a), earliest_arrival(a)) + state.remaining;
   } else {
     finish = expected_ready(a) + state.remaining;
   }
   estimates_[a].finish = finish;
   estimates_[a].done = true;
   return finish;
+}
+
+// An action on offer: the earliest any robot that can do its binding group could be there, each
+// from the end of its agenda (an idle robot: now, where it is).
+double Engine::earliest_arrival(int a) {
+  const ActionState& rep = actions_[actions_[a].group_rep];
+  double earliest = kInfinity;
+  for (int r = 0; r < static_cast<int>(rep.suitability.size()); ++r) {
+    if (rep.suitability[r] <= 0 || robots_[r].state == RobotState::kFailed) continue;
+    plan_robot(r);
+    const RobotPlan& plan = robot_plans_[r];
+    earliest = std::min(earliest, plan.free_at + travel_minutes(r, plan.free_location,
+                                                                actions_[a].action->location));
+  }
+  return std::isfinite(earliest) ? earliest : now_;
 }
 
 // The robot's agenda as it would serve it: sets each held action's expected finish and the
@@ -78,8 +96,13 @@ void Engine::plan_robot(int r) {
   if (plan.stamp == estimate_stamp_) return;
   plan.stamp = estimate_stamp_;
   const RobotRun& robot = robots_[r];
-  double t = now_;
-  Location at = current_location(r);
+  // A travelling robot is reckoned from the end of its trip (on a road map, a point between two
+  // waypoints is no place to measure from).
+  const bool travelling = robot.state == RobotState::kTravelling;
+  double t = travelling ? std::max(now_, robot.arrive) : now_;
+  Location at = travelling ? robot.destination : current_location(r);
+  plan.free_at = t;  // what a cycle of the estimate through this robot sees meanwhile
+  plan.free_location = at;
   const auto set = [&](int a, double finish) {
     Estimate& memo = estimates_[a];
     memo.stamp = estimate_stamp_;
@@ -102,9 +125,6 @@ void Engine::plan_robot(int r) {
     }
     at = state.action->location;
     set(current, t);
-  } else if (robot.state == RobotState::kTravelling) {
-    t = std::max(now_, robot.arrive);
-    at = robot.destination;
   }
   for (int a : robot.agenda) {
     if (a == current) continue;

@@ -71,7 +71,7 @@ void Engine::report_arrival(int r) {
                                             scenario_.robots[r].name, to_string(robots_[r].state)));
   }
   arrive(r);
-  settle(false);
+  settle(policy_->plans_ahead());  // as in the simulation (engine.cc)
 }
 
 void Engine::report_finished(int r) {

@@ -170,7 +170,9 @@ int Engine::allocation_round(bool may_defer) {
   RoundProblem problem;
   problem.time = now_;
   problem.epsilon = epsilon_;
-  problem.may_defer = may_defer;
+  // In a simulation whose queue holds nothing but rounds asked for, no event would make an action
+  // put off any readier: nothing may be put off (in live mode the robots' reports are the events).
+  problem.may_defer = may_defer && (external_ || queue_.size() > static_cast<std::size_t>(wakes_in_queue_));
   bool emergency_offered = false;
   for (int id : open_reps_) {
     const Task& task = scenario_.tasks[actions_[id].task];
@@ -200,7 +202,7 @@ int Engine::allocation_round(bool may_defer) {
   }
   // Busy robots' next free moments (policies that plan ahead): only robots an event will free -
   // travelling or executing - so that an action kept for one is offered again when it is.
-  if (may_defer && policy_->plans_ahead()) {
+  if (problem.may_defer && policy_->plans_ahead()) {
     for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
       const RobotRun& run = robots_[r];
       if (!run.reserved_for.empty() || run.agenda.empty()) continue;
@@ -244,6 +246,12 @@ int Engine::allocation_round(bool may_defer) {
     if (separation_blocks(problem.robots[i].robot, problem.actions[j].id)) continue;
     assign(problem.robots[i].robot, problem.actions[j].id);
     ++assigned;
+  }
+  // Put off until later: a round then, unless one is queued already by that time.
+  if (answer.wake_at > now_ && std::isfinite(answer.wake_at) &&
+      !(wake_queued_ > now_ && wake_queued_ <= answer.wake_at)) {
+    push(answer.wake_at, QueuedKind::kWake, 0, 0);
+    wake_queued_ = answer.wake_at;
   }
   RoundStatistics stats;
   stats.time = now_;

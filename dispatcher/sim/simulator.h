@@ -3,7 +3,10 @@
 // Time is in simulated minutes. Events: task releases, departures, arrivals, starts,
 // completions, preemptions, resumptions. An allocation round runs after every batch of
 // simultaneous events that contains a task release or an action completion (paper fig. 1),
-// over every released action nobody holds; actions left over wait for the next round.
+// over every released action nobody holds; actions left over wait for the next round. Under a
+// policy that plans ahead (the default `auction`: a busy robot may win an action for when it
+// is free, which keeps it on offer) an arrival triggers a round too, since the robot may now
+// wait there, free for that action.
 //
 // Rules the simulator fixes (documented in docs/ by the lead; summarised here):
 // - Binding groups: a group is offered as its first action in topological order; only robots
@@ -50,6 +53,7 @@
 #include <vector>
 
 #include "dispatcher/model/scenario.h"
+#include "dispatcher/policies/timed_values.h"
 #include "dispatcher/sim/result.h"
 
 namespace fleetplan::dispatcher {
@@ -71,6 +75,7 @@ using TaskSource =
 
 struct SimulationOptions {
   std::string policy = "auction";  // see policy_names()
+  TimedValueOptions auction;       // the parts and weights of `auction`'s values
   bool log_rounds = false;         // spdlog::debug a line per allocation round
   TaskSource task_source;          // empty: every task has its graph from the start
 };

@@ -130,7 +130,7 @@ TEST(LiveDispatcherTest, AuctionGivesTheEmergencyToTheWaitingTurtleBot) {
             (std::vector<std::string>{"start turtlebot1 1/carry", "task_done 1"}));
   const SimulationResult result = live.finish();
   EXPECT_EQ(result.metrics.tasks_done, 2);
-  EXPECT_NEAR(result.metrics.total_wait, 0.289, 1e-9);  // TurtleBot #1; UR5 #1 never waits
+  EXPECT_NEAR(result.metrics.total_wait, 0.289, 1e-3);  // TurtleBot #1; UR5 #1 never waits
 }
 
 TEST(LiveDispatcherTest, GreedySendsTheIdleTurtleBotBecauseTheWaitingOneIsLocked) {

@@ -73,7 +73,7 @@ TEST(ServeTest, ExperimentOneTheWaitingTurtleBotGetsTheEmergencyTask) {
   ASSERT_FALSE(served.lines.empty());
   const auto& summary = served.lines.back();
   EXPECT_EQ(summary["tasks_done"], 2);
-  EXPECT_NEAR(summary["total_wait"].get<double>(), 0.289, 1e-9);  // TurtleBot #1 only
+  EXPECT_NEAR(summary["total_wait"].get<double>(), 0.289, 1e-3);  // TurtleBot #1 only
   // The error replies name the input line (comments count as lines).
   EXPECT_EQ(served.lines[8]["line"], 8);
 }

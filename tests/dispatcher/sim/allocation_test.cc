@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "builders.h"
 
@@ -154,6 +155,51 @@ TEST(AllocationTest, BindingGroupNeedsOneRobotWithEveryCapability) {
   EXPECT_NE(outcome(result, "t", "a").reason.find("binding group g"), std::string::npos);
   EXPECT_FALSE(outcome(result, "t", "b").done);
   EXPECT_FALSE(outcome(result, "t", "b").reason.empty());
+}
+
+}  // namespace
+}  // namespace fleetplan::dispatcher
+
+namespace fleetplan::dispatcher {
+namespace {
+
+// Starvation (issue 14): a lone robot (move 0.5, speed 1) at (0, 0) and its one task at (30, 40),
+// 50 units away - eq. 9's value 0.5 * 10 - 50 is negative. Every policy does it.
+TEST(StarvationTest, ALoneRobotFarFromItsTaskDoesIt) {
+  Scenario scenario;
+  scenario.robots = {mobile("lone", 0, 0, 1, {{"move", 0.5}})};
+  scenario.tasks = {task("far", 0, {act("go", "move", 30, 40, 1)})};
+  for (const std::string& policy : policy_names()) {
+    SCOPED_TRACE(policy);
+    const SimulationResult result = run(scenario, policy);
+    EXPECT_TRUE(check_invariants(scenario, result).empty());
+    EXPECT_EQ(result.metrics.tasks_done, 1);
+    EXPECT_NEAR(outcome(result, "far", "go").start, 50, 1e-9);
+  }
+}
+
+// A 300 x 300 warehouse in metres, default price_base, 60 tasks over two hours: every task is
+// done under every policy; the default auction starts each as it comes (its response is its
+// travel), while the eq. 9 policies leave far ones until the fleet falls quiet.
+TEST(StarvationTest, ALargeMapInMetresGetsEveryTaskDone) {
+  Scenario scenario;
+  scenario.robots = {mobile("m1", 0, 0, 40), mobile("m2", 300, 300, 40)};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(0, 300);
+  for (int t = 0; t < 60; ++t) {
+    scenario.tasks.push_back(task("t" + std::to_string(t), 2.0 * t,
+                                  {act("go", "move", coordinate(rng), coordinate(rng), 1)}));
+  }
+  SimulationResult paper;
+  for (const std::string& policy : policy_names()) {
+    SCOPED_TRACE(policy);
+    SimulationResult result = run(scenario, policy);
+    EXPECT_TRUE(check_invariants(scenario, result).empty());
+    EXPECT_EQ(result.metrics.tasks_done, 60);
+    if (policy == "auction-paper") paper = std::move(result);
+  }
+  const SimulationResult timed = run(scenario, "auction");
+  EXPECT_LT(timed.metrics.mean_completion, paper.metrics.mean_completion);
 }
 
 }  // namespace

@@ -1,0 +1,160 @@
+// The default auction's values (policies/timed_values.h): what they reward, that every allowed
+// pair is worth taking whatever the units, and that the auction on them is within rows * epsilon
+// of the Hungarian optimum of the same values.
+#include "dispatcher/policies/timed_values.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bench/dispatch/random_fleet.h"
+#include "dispatcher/policies/auction_round.h"
+#include "dispatcher/policies/hungarian.h"
+
+namespace fleetplan::dispatcher {
+namespace {
+
+// One action at time 0 on a plain map, robots free now; arrival = distance (speed 1).
+RoundProblem round_with(const std::vector<double>& arrivals, double duration = 1) {
+  RoundProblem problem;
+  problem.epsilon = 0.01;
+  OfferedAction action;
+  action.id = 0;
+  problem.actions = {action};
+  const int n = static_cast<int>(arrivals.size());
+  for (int i = 0; i < n; ++i) {
+    Candidate robot;
+    robot.robot = i;
+    problem.robots.push_back(robot);
+  }
+  problem.suitability = Eigen::MatrixXd::Constant(n, 1, 0.5);
+  problem.distance = Eigen::Map<const Eigen::VectorXd>(arrivals.data(), n);
+  problem.arrival = problem.distance;
+  problem.span = Eigen::MatrixXd::Constant(n, 1, duration);
+  problem.delay = Eigen::MatrixXd::Zero(n, 1);
+  return problem;
+}
+
+// The lone robot 50 units from its task (c * price_base - d < 0 in eq. 9): worth taking,
+// and at any scale of the map.
+TEST(TimedValuesTest, AFarActionIsWorthTakingAtAnyScale) {
+  for (const double far : {50.0, 5e3, 5e6}) {
+    const RoundProblem problem = round_with({far});
+    const TimedValues timed = timed_values(problem);
+    EXPECT_GT(timed.values(0, 0), 0) << far;
+    EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{0});
+  }
+}
+
+// The value counts minutes: the robot that can finish first wins, and the gap between two
+// robots is the minutes saved.
+TEST(TimedValuesTest, TheRobotThatFinishesFirstWins) {
+  const RoundProblem problem = round_with({7, 3, 5});
+  const TimedValues timed = timed_values(problem);
+  EXPECT_NEAR(timed.values(1, 0) - timed.values(2, 0), 2, 1e-9);
+  EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
+}
+
+// A deadline that cannot be met is still served, as early as possible: the value rises by
+// (1 + lateness_weight) per minute saved once late.
+TEST(TimedValuesTest, ALateTaskIsServedAsEarlyAsPossible) {
+  RoundProblem problem = round_with({30, 20});
+  problem.actions[0].task.deadline = 5;  // both finish past it
+  const TimedValueOptions options;
+  const TimedValues timed = timed_values(problem, options);
+  EXPECT_GT(timed.values(0, 0), 0);
+  EXPECT_NEAR(timed.values(1, 0) - timed.values(0, 0), 10 * (1 + options.lateness_weight), 1e-9);
+  EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
+}
+
+// An emergency's minutes weigh more, and an older task's more than a new one's (aging): of two
+// actions competing for one robot, the old one wins in the end.
+TEST(TimedValuesTest, EmergenciesAndOldTasksWeighMore) {
+  TaskTiming normal, emergency, old;
+  emergency.emergency = true;
+  old.release = -120;
+  const TimedValueOptions options;
+  EXPECT_DOUBLE_EQ(task_weight(normal, 0, options), 1);
+  EXPECT_DOUBLE_EQ(task_weight(emergency, 0, options), options.emergency_weight);
+  EXPECT_DOUBLE_EQ(task_weight(old, 0, options), 1 + 120 / options.aging_minutes);
+}
+
+// A busy robot that will be much closer wins the action for later: it stays on offer.
+TEST(TimedValuesTest, AProspectiveRobotKeepsTheActionOnOffer) {
+  RoundProblem problem = round_with({40, 6});
+  problem.robots[1].prospective = true;
+  problem.robots[1].free_at = 4;  // free at 4, then 2 minutes away
+  const RoundAssignment answer = make_auction_policy()->allocate(problem);
+  EXPECT_EQ(answer.robot_of_action, std::vector<int>{-1});
+  problem.may_defer = false;  // nothing would follow this round: the free robot goes
+  EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{0});
+}
+
+// An action whose predecessors end at 20: sending the robot now (it would wait 17 minutes)
+// loses to deciding again when it must leave - a round is asked for then.
+TEST(TimedValuesTest, AnUnreadyActionIsDecidedJustInTime) {
+  RoundProblem problem = round_with({3});
+  problem.actions[0].ready = 20;
+  const TimedValues timed = timed_values(problem);
+  ASSERT_EQ(timed.deferred_action, std::vector<int>{0});
+  EXPECT_DOUBLE_EQ(timed.wake[0], 17);
+  const RoundAssignment answer = make_auction_policy()->allocate(problem);
+  EXPECT_EQ(answer.robot_of_action, std::vector<int>{-1});
+  EXPECT_DOUBLE_EQ(answer.wake_at, 17);
+  problem.actions[0].ready = 3.01;  // leaving now wastes less than wake_minutes: it goes now
+  EXPECT_TRUE(timed_values(problem).deferred_action.empty());
+  EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{0});
+}
+
+// The bidder rules: an InNormal robot bids only on ready emergency actions, InEmergency on none.
+TEST(TimedValuesTest, BusyRobotsBidOnlyOnReadyEmergencies) {
+  RoundProblem problem = round_with({1, 1});
+  problem.robots[0].availability = Availability::kInNormal;
+  problem.robots[1].availability = Availability::kInEmergency;
+  EXPECT_TRUE(std::isinf(timed_values(problem).values(0, 0)));
+  problem.actions[0].emergency = true;
+  problem.actions[0].task.emergency = true;
+  EXPECT_GT(timed_values(problem).values(0, 0), 0);
+  EXPECT_TRUE(std::isinf(timed_values(problem).values(1, 0)));
+  problem.actions[0].ready = 5;
+  EXPECT_TRUE(std::isinf(timed_values(problem).values(0, 0)));
+}
+
+TEST(TimedValuesTest, OptionsByName) {
+  TimedValueOptions options;
+  set_timed_value_option(options, "deadlines", "off");
+  set_timed_value_option(options, "emergency_weight", "3");
+  EXPECT_FALSE(options.deadlines);
+  EXPECT_DOUBLE_EQ(options.emergency_weight, 3);
+  EXPECT_THROW(set_timed_value_option(options, "luck", "1"), std::invalid_argument);
+  EXPECT_THROW(set_timed_value_option(options, "aging", "maybe"), std::invalid_argument);
+  EXPECT_THROW(set_timed_value_option(options, "wait_weight", "-1"), std::invalid_argument);
+  EXPECT_EQ(timed_value_ablation().size(), 7u);
+}
+
+// The auction on the values of random rounds (prospective and waiting robots, unready actions,
+// deadlines, emergencies) is within rows * epsilon of the Hungarian optimum of the same values.
+TEST(TimedValuesTest, AuctionWithinRowsEpsilonOfTheHungarianOptimum) {
+  for (const auto& [n, m] : std::vector<std::pair<int, int>>{{5, 5}, {12, 30}, {40, 15}, {60, 60}}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const RoundProblem problem = bench::random_timed_round(n, m, seed);
+      const TimedValues timed = timed_values(problem);
+      for (int i = 0; i < timed.values.rows(); ++i) {
+        for (int j = 0; j < m; ++j) {
+          const double v = timed.values(i, j);
+          EXPECT_TRUE(v > 0 || v == -std::numeric_limits<double>::infinity());
+        }
+      }
+      const AuctionRoundResult auction = auction_round(timed.values, problem.epsilon);
+      double optimum = 0;
+      optimal_round(timed.values, &optimum);
+      const double total = assignment_value(timed.values, auction.robot_of_action);
+      EXPECT_LE(optimum - total, timed.values.rows() * problem.epsilon + 1e-6)
+          << n << "x" << m << " seed " << seed;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fleetplan::dispatcher
