@@ -21,6 +21,7 @@
 #include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/hungarian.h"
 #include "dispatcher/policies/policy.h"
+#include "dispatcher/policies/scaled_auction.h"
 #include "dispatcher/policies/timed_values.h"
 #include "dispatcher/sim/simulator.h"
 #include "random_fleet.h"
@@ -77,12 +78,13 @@ void simulations(const std::vector<int>& fleet_sizes, const std::vector<int>& ta
   }
 }
 
-// The default auction's whole round (timed_values + auction_round) on random_timed_round(),
-// against the Hungarian method on the same values; rows = robots + deferral rows.
+// The default auction's whole round (timed_values + scaled_auction_round) on
+// random_timed_round(), against the Hungarian method on the same values; rows = robots and
+// deferral rows; the bound is (rows + actions) * epsilon.
 void timed_rounds(const std::vector<std::pair<int, int>>& shapes, int repeats) {
   fmt::print("\ntimed values (the default auction's round: values and auction)\n");
-  fmt::print("{:>6} {:>7} {:>6} {:>11} {:>11} {:>8} {:>13} {:>9} {:>12}\n", "robots", "actions",
-             "rows", "auction ms", "(cpu ms)", "bids", "hungarian ms", "gap", "rows*epsilon");
+  fmt::print("{:>6} {:>7} {:>6} {:>11} {:>11} {:>8} {:>13} {:>9} {:>9}\n", "robots", "actions",
+             "rows", "auction ms", "(cpu ms)", "bids", "hungarian ms", "gap", "bound");
   const auto policy = make_auction_policy();
   for (const auto& [n, m] : shapes) {
     double best = 1e9, cpu_best = 1e9, hungarian_best = 1e9, gap = 0;
@@ -95,18 +97,19 @@ void timed_rounds(const std::vector<std::pair<int, int>>& shapes, int repeats) {
       cpu_best = std::min(cpu_best, cpu_seconds() - cpu);
       best = std::min(best, seconds_since(start));
       const TimedValues timed = timed_values(problem);
-      const AuctionRoundResult auction = auction_round(timed.values, problem.epsilon);
+      const double epsilon = std::min(problem.epsilon, TimedValueOptions{}.epsilon_minutes);
+      const AuctionRoundResult auction = scaled_auction_round(timed.values(), epsilon);
       start = std::chrono::steady_clock::now();
       double optimum = 0;
-      optimal_round(timed.values, &optimum);
+      optimal_round(Eigen::MatrixXd(timed.values()), &optimum);
       hungarian_best = std::min(hungarian_best, seconds_since(start));
-      gap = std::max(gap, optimum - assignment_value(timed.values, auction.robot_of_action));
+      gap = std::max(gap, optimum - assignment_value(timed.values(), auction.robot_of_action));
       bids = std::max(bids, answer.iterations);
-      rows = static_cast<int>(timed.values.rows());
+      rows = static_cast<int>(timed.rows);
     }
-    fmt::print("{:>6} {:>7} {:>6} {:>11.2f} {:>11.2f} {:>8} {:>13.2f} {:>9.4f} {:>12.4f}\n", n,
+    fmt::print("{:>6} {:>7} {:>6} {:>11.2f} {:>11.2f} {:>8} {:>13.2f} {:>9.4f} {:>9.4f}\n", n,
                m, rows, 1e3 * best, 1e3 * cpu_best, bids, 1e3 * hungarian_best, gap,
-               rows / (n + 1.0));
+               (rows + m) * std::min(1.0 / (n + 1), TimedValueOptions{}.epsilon_minutes));
     std::cout.flush();
   }
 }

@@ -7,6 +7,7 @@ add_library(fleetplan_policies
   auction.cc
   auction_paper.cc
   timed_values.cc
+  scaled_auction.cc
   greedy.cc
   optimal_round.cc
 )

@@ -1,10 +1,11 @@
-// The default policy, `auction`: every round is the forward auction of auction_round.h on the
-// time values of timed_values.h (minutes of task completion saved), with prospective rows for
-// busy robots and deferral rows for actions that are not ready. Only real robots' wins are
-// assignments; a prospective robot's or a deferral row's win leaves the action on offer.
+// The default policy, `auction`: every round is the forward auction with epsilon-scaling of
+// scaled_auction.h on the time values of timed_values.h (minutes of task completion saved),
+// with prospective rows for busy robots and deferral rows for actions that are not ready. Only
+// real robots' wins are assignments; a prospective robot's or a deferral row's win leaves the
+// action on offer.
 #include <algorithm>
 
-#include "dispatcher/policies/auction_round.h"
+#include "dispatcher/policies/scaled_auction.h"
 #include "dispatcher/policies/timed_values.h"
 
 namespace fleetplan::dispatcher {
@@ -17,8 +18,11 @@ class AuctionPolicy : public Policy {
   bool plans_ahead() const override { return options_.plan_ahead; }
 
   RoundAssignment allocate(const RoundProblem& problem) override {
-    const TimedValues timed = timed_values(problem, options_);
-    const AuctionRoundResult result = auction_round(timed.values, problem.epsilon);
+    timed_values(problem, options_, timed_);
+    const TimedValues& timed = timed_;
+    double epsilon = problem.epsilon;
+    if (options_.epsilon_minutes > 0) epsilon = std::min(epsilon, options_.epsilon_minutes);
+    const AuctionRoundResult result = scaled_auction_round(timed.values(), epsilon);
     const int n = static_cast<int>(problem.robots.size());
     RoundAssignment answer;
     answer.robot_of_action.assign(problem.actions.size(), -1);
@@ -28,16 +32,17 @@ class AuctionPolicy : public Policy {
       if (i >= n) answer.wake_at = std::min(answer.wake_at, timed.wake[i - n]);  // put off
     }
     for (int i = 0; i < n; ++i) {
-      if (!problem.robots[i].prospective && (timed.values.row(i).array() > 0).any())
+      if (!problem.robots[i].prospective && (timed.values().row(i).array() > 0).any())
         ++answer.bidders;
     }
     answer.iterations = result.bids;
-    answer.total_value = assignment_value(timed.values, answer.robot_of_action);
+    answer.total_value = assignment_value(timed.values(), answer.robot_of_action);
     return answer;
   }
 
  private:
   TimedValueOptions options_;
+  TimedValues timed_;  // its storage is reused from round to round
 };
 
 }  // namespace

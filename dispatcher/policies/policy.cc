@@ -52,7 +52,8 @@ bool Policy::considers(const Candidate& robot, bool emergency_offered) const {
          (robot.availability == Availability::kInNormal && emergency_offered);
 }
 
-double assignment_value(const Eigen::MatrixXd& values, const std::vector<int>& robot_of_action) {
+double assignment_value(const Eigen::Ref<const Eigen::MatrixXd>& values,
+                        const std::vector<int>& robot_of_action) {
   double total = 0;
   for (int j = 0; j < static_cast<int>(robot_of_action.size()); ++j) {
     if (robot_of_action[j] >= 0) total += values(robot_of_action[j], j);

@@ -122,7 +122,8 @@ class Policy {
 Eigen::MatrixXd bid_values(const RoundProblem& problem);
 
 // Sum of v_ij over an assignment (for RoundAssignment::total_value).
-double assignment_value(const Eigen::MatrixXd& values, const std::vector<int>& robot_of_action);
+double assignment_value(const Eigen::Ref<const Eigen::MatrixXd>& values,
+                        const std::vector<int>& robot_of_action);
 
 std::unique_ptr<Policy> make_auction_policy();        // auction.cc, the default
 std::unique_ptr<Policy> make_paper_auction_policy();  // auction_paper.cc

@@ -57,6 +57,7 @@ constexpr Weight kWeights[] = {
     {"aging_minutes", &TimedValueOptions::aging_minutes},
     {"wake_minutes", &TimedValueOptions::wake_minutes},
     {"candidates_per_action", &TimedValueOptions::candidates_per_action},
+    {"epsilon_minutes", &TimedValueOptions::epsilon_minutes},
 };
 
 }  // namespace
@@ -126,38 +127,105 @@ double completion_cost(const TaskTiming& task, double completion, double now,
 }
 
 TimedValues timed_values(const RoundProblem& problem, const TimedValueOptions& options) {
+  TimedValues out;
+  timed_values(problem, options, out);
+  return out;
+}
+
+void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
+                  TimedValues& out) {
   const int n = static_cast<int>(problem.robots.size());
   const int m = static_cast<int>(problem.actions.size());
   const double now = problem.time;
-  TimedValues out;
+  out.deferred_action.clear();
+  out.wake.clear();
+  // Room for every candidate and for a deferral row per action that is not ready.
+  int unready = 0;
+  for (const OfferedAction& action : problem.actions) unready += action.ready > now;
+  if (out.storage.rows() < n + unready || out.storage.cols() < m) {
+    out.storage.resize(std::max<Eigen::Index>(n + unready, out.storage.rows()),
+                       std::max<Eigen::Index>(m, out.storage.cols()));
+  }
 
-  // Costs of every allowed pair (before the horizon is known): completion time, waiting and
-  // displaced work. -infinity marks a pair that is not allowed.
-  Eigen::MatrixXd completion = Eigen::MatrixXd::Constant(n, m, kNone);
-  Eigen::MatrixXd extra = Eigen::MatrixXd::Zero(n, m);  // waiting + displaced work
-  std::vector<double> fastest_travel(m, std::numeric_limits<double>::infinity());
-  std::vector<double> shortest_span(m, std::numeric_limits<double>::infinity());
+  // f_j(C) with w_j worked out once per task (completion_cost() is the same, for one call).
+  const auto cost = [&](double weight, double deadline, double completion) {
+    double c = weight * (completion - now);
+    if (options.deadlines && completion > deadline) {
+      c += weight * (options.lateness_weight * (completion - deadline) + options.miss_penalty);
+    }
+    return c;
+  };
+  std::vector<double> weight(m);
+  for (int j = 0; j < m; ++j) weight[j] = task_weight(problem.actions[j].task, now, options);
+  std::vector<char> takes_part(n);
+  std::vector<double> displaced_weight(n, 0.0), displaced_cost(n, 0.0);
   for (int i = 0; i < n; ++i) {
     const Candidate& robot = problem.robots[i];
-    if (robot.prospective && (!options.plan_ahead || !problem.may_defer)) continue;
-    for (int j = 0; j < m; ++j) {
-      const OfferedAction& action = problem.actions[j];
-      if (problem.suitability(i, j) <= 0 || !allowed(robot, action, now)) continue;
+    takes_part[i] = !robot.prospective || (options.plan_ahead && problem.may_defer);
+    if (options.displacement && robot.displaces) {
+      displaced_weight[i] = task_weight(robot.displaced_task, now, options);
+      displaced_cost[i] = cost(displaced_weight[i], robot.displaced_task.deadline,
+                               robot.displaced_completion);
+    }
+  }
+
+  // Every allowed pair's -(f_j(C_ij) + waiting + displaced work), before the horizon is known;
+  // the value adds f_j(T) once T is. -infinity marks a pair that is not allowed. Column by
+  // column: the matrices are column-major.
+  auto partial = out.storage.topLeftCorner(n, m);
+  partial.setConstant(kNone);
+  std::vector<double> fastest_travel(m, std::numeric_limits<double>::infinity());
+  std::vector<double> shortest_span(m, std::numeric_limits<double>::infinity());
+  std::vector<double> column;
+  double latest = now;  // for the horizon, below
+  for (int j = 0; j < m; ++j) {
+    const OfferedAction& action = problem.actions[j];
+    const double deadline = action.task.deadline;
+    double* out_column = &out.storage(0, j);
+    for (int i = 0; i < n; ++i) {
+      const Candidate& robot = problem.robots[i];
+      if (!takes_part[i] || problem.suitability(i, j) <= 0 || !allowed(robot, action, now)) {
+        continue;
+      }
       const double arrival = problem.arrival(i, j);
       const double start = std::max(arrival, action.ready);
       const double span = problem.span(i, j);
-      completion(i, j) = options.completion ? start + span + action.tail : start;
-      if (options.waiting_cost) extra(i, j) += options.wait_weight * std::max(0.0, action.ready - arrival);
-      if (options.displacement && robot.displaces && problem.delay(i, j) > 0) {
-        extra(i, j) += completion_cost(robot.displaced_task,
-                                       robot.displaced_completion + problem.delay(i, j), now,
-                                       options) -
-                       completion_cost(robot.displaced_task, robot.displaced_completion, now,
-                                       options);
+      const double c = options.completion ? start + span + action.tail : start;
+      double x = 0;
+      if (options.waiting_cost) x += options.wait_weight * std::max(0.0, action.ready - arrival);
+      if (displaced_weight[i] > 0 && problem.delay(i, j) > 0) {
+        x += cost(displaced_weight[i], robot.displaced_task.deadline,
+                  robot.displaced_completion + problem.delay(i, j)) -
+             displaced_cost[i];
       }
+      out_column[i] = -cost(weight[j], deadline, c) - x;
+      // The horizon T: every allowed pair must be worth more than 0. f_j(T) - f_j(C) >=
+      // w_j (T - C) (f_j rises at least at w_j per minute), so T > C_ij + extra_ij / w_j will do.
+      latest = std::max(latest, c + x / weight[j]);
       if (!robot.prospective) {
         fastest_travel[j] = std::min(fastest_travel[j], arrival - robot.free_at);
         shortest_span[j] = std::min(shortest_span[j], span);
+      }
+    }
+    // Each action keeps its best `candidates_per_action` robots (the others cannot matter unless
+    // all of those are busier elsewhere, and the round stays fast: no action is fought over by
+    // the whole fleet). The order within a column is the values' (f_j(T) is the column's).
+    const int keep = static_cast<int>(options.candidates_per_action);
+    if (keep > 0 && n > keep) {
+      column.clear();
+      for (int i = 0; i < n; ++i) {
+        if (out_column[i] != kNone) column.push_back(out_column[i]);
+      }
+      if (static_cast<int>(column.size()) > keep) {
+        std::nth_element(column.begin(), column.begin() + (keep - 1), column.end(),
+                         std::greater<>());
+        const double threshold = column[keep - 1];
+        int at_threshold = 0;  // of rows tied at the threshold, the first stays
+        for (int i = 0; i < n; ++i) {
+          if (out_column[i] > threshold) continue;
+          if (out_column[i] == threshold && at_threshold++ == 0) continue;
+          out_column[i] = kNone;
+        }
       }
     }
   }
@@ -177,68 +245,23 @@ TimedValues timed_values(const RoundProblem& problem, const TimedValueOptions& o
                                         : action.ready);
     }
   }
-  // The horizon T: every allowed pair must be worth more than 0. f_j(T) - f_j(C) >= w_j (T - C)
-  // (f_j rises at least at w_j per minute), so T > C_ij + extra_ij / w_j is enough.
-  std::vector<double> weight(m);
-  for (int j = 0; j < m; ++j) weight[j] = task_weight(problem.actions[j].task, now, options);
-  double latest = now;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < m; ++j) {
-      if (completion(i, j) == kNone) continue;
-      latest = std::max(latest, completion(i, j) + extra(i, j) / weight[j]);
-    }
-  }
   for (double c : deferred_completion) latest = std::max(latest, c);
   out.horizon = latest + 1;
 
-  const int rows = n + static_cast<int>(out.deferred_action.size());
-  out.values.setConstant(rows, m, kNone);
-  std::vector<double> at_horizon(m);
+  const int deferrals = static_cast<int>(out.deferred_action.size());
+  out.rows = n + deferrals;
+  out.cols = m;
+  Eigen::VectorXd at_horizon(m);
   for (int j = 0; j < m; ++j) {
-    at_horizon[j] = completion_cost(problem.actions[j].task, out.horizon, now, options);
+    at_horizon[j] = cost(weight[j], problem.actions[j].task.deadline, out.horizon);
   }
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < m; ++j) {
-      if (completion(i, j) == kNone) continue;
-      out.values(i, j) =
-          at_horizon[j] -
-          completion_cost(problem.actions[j].task, completion(i, j), now, options) - extra(i, j);
-    }
-  }
-  // Each action keeps its best `candidates_per_action` robots (the others cannot matter unless
-  // all of those are busier elsewhere, and the round stays fast: no action is fought over by
-  // the whole fleet).
-  if (options.candidates_per_action > 0 && n > options.candidates_per_action) {
-    const int keep = static_cast<int>(options.candidates_per_action);
-    std::vector<double> column;
-    for (int j = 0; j < m; ++j) {
-      column.clear();
-      for (int i = 0; i < n; ++i) {
-        if (out.values(i, j) != kNone) column.push_back(out.values(i, j));
-      }
-      if (static_cast<int>(column.size()) <= keep) continue;
-      std::nth_element(column.begin(), column.begin() + (keep - 1), column.end(),
-                       std::greater<>());
-      const double threshold = column[keep - 1];
-      int kept = 0;
-      for (int i = 0; i < n; ++i) {
-        if (out.values(i, j) == kNone) continue;
-        // ties at the threshold: the lower rows (robots in index order) stay
-        if (out.values(i, j) > threshold || (out.values(i, j) == threshold && kept < keep)) {
-          ++kept;
-        } else {
-          out.values(i, j) = kNone;
-        }
-      }
-    }
-  }
-  for (std::size_t k = 0; k < out.deferred_action.size(); ++k) {
+  partial.rowwise() += at_horizon.transpose();  // -infinity stays -infinity
+  out.storage.block(n, 0, deferrals, m).setConstant(kNone);
+  for (int k = 0; k < deferrals; ++k) {
     const int j = out.deferred_action[k];
-    out.values(n + static_cast<int>(k), j) =
-        at_horizon[j] -
-        completion_cost(problem.actions[j].task, deferred_completion[k], now, options);
+    out.storage(n + k, j) =
+        at_horizon[j] - cost(weight[j], problem.actions[j].task.deadline, deferred_completion[k]);
   }
-  return out;
 }
 
 }  // namespace fleetplan::dispatcher

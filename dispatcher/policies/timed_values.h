@@ -59,16 +59,28 @@ struct TimedValueOptions {
   double wake_minutes = 0.05;   // no deferral for a decision due sooner than this
   // Each action is valued by its best this many candidates only (0: all of them).
   double candidates_per_action = 16;
+  // The auction's epsilon in task-minutes, at most (a scenario's `auction.epsilon` is for eq. 9's
+  // price units; a round is solved to within (rows + actions) * epsilon).
+  double epsilon_minutes = 0.001;
 };
 
 struct TimedValues {
-  Eigen::MatrixXd values;            // (candidates + deferral rows) x actions
+  // (candidates + deferral rows) x actions: the top-left corner of `storage`, which a policy
+  // keeps from round to round (a 1000 x 1000 round's matrix costs more to allocate afresh than
+  // to fill).
+  Eigen::Ref<const Eigen::MatrixXd> values() const { return storage.topLeftCorner(rows, cols); }
+  Eigen::MatrixXd storage;
+  int rows = 0;
+  int cols = 0;
   std::vector<int> deferred_action;  // per deferral row (after the candidates): its action
   std::vector<double> wake;          // per deferral row: when to decide again
   double horizon = 0;                // T
 };
 
 TimedValues timed_values(const RoundProblem& problem, const TimedValueOptions& options = {});
+// The same into `out`, reusing its storage when it is large enough.
+void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
+                  TimedValues& out);
 
 // The cost f_j(C) above for one task at the round's time (exposed for tests and reports).
 double completion_cost(const TaskTiming& task, double completion, double now,

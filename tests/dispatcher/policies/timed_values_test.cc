@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "bench/dispatch/random_fleet.h"
-#include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/hungarian.h"
+#include "dispatcher/policies/scaled_auction.h"
 
 namespace fleetplan::dispatcher {
 namespace {
@@ -42,7 +44,7 @@ TEST(TimedValuesTest, AFarActionIsWorthTakingAtAnyScale) {
   for (const double far : {50.0, 5e3, 5e6}) {
     const RoundProblem problem = round_with({far});
     const TimedValues timed = timed_values(problem);
-    EXPECT_GT(timed.values(0, 0), 0) << far;
+    EXPECT_GT(timed.values()(0, 0), 0) << far;
     EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{0});
   }
 }
@@ -52,7 +54,7 @@ TEST(TimedValuesTest, AFarActionIsWorthTakingAtAnyScale) {
 TEST(TimedValuesTest, TheRobotThatFinishesFirstWins) {
   const RoundProblem problem = round_with({7, 3, 5});
   const TimedValues timed = timed_values(problem);
-  EXPECT_NEAR(timed.values(1, 0) - timed.values(2, 0), 2, 1e-9);
+  EXPECT_NEAR(timed.values()(1, 0) - timed.values()(2, 0), 2, 1e-9);
   EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
 }
 
@@ -63,8 +65,8 @@ TEST(TimedValuesTest, ALateTaskIsServedAsEarlyAsPossible) {
   problem.actions[0].task.deadline = 5;  // both finish past it
   const TimedValueOptions options;
   const TimedValues timed = timed_values(problem, options);
-  EXPECT_GT(timed.values(0, 0), 0);
-  EXPECT_NEAR(timed.values(1, 0) - timed.values(0, 0), 10 * (1 + options.lateness_weight), 1e-9);
+  EXPECT_GT(timed.values()(0, 0), 0);
+  EXPECT_NEAR(timed.values()(1, 0) - timed.values()(0, 0), 10 * (1 + options.lateness_weight), 1e-9);
   EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
 }
 
@@ -112,13 +114,41 @@ TEST(TimedValuesTest, BusyRobotsBidOnlyOnReadyEmergencies) {
   RoundProblem problem = round_with({1, 1});
   problem.robots[0].availability = Availability::kInNormal;
   problem.robots[1].availability = Availability::kInEmergency;
-  EXPECT_TRUE(std::isinf(timed_values(problem).values(0, 0)));
+  EXPECT_TRUE(std::isinf(timed_values(problem).values()(0, 0)));
   problem.actions[0].emergency = true;
   problem.actions[0].task.emergency = true;
-  EXPECT_GT(timed_values(problem).values(0, 0), 0);
-  EXPECT_TRUE(std::isinf(timed_values(problem).values(1, 0)));
+  EXPECT_GT(timed_values(problem).values()(0, 0), 0);
+  EXPECT_TRUE(std::isinf(timed_values(problem).values()(1, 0)));
   problem.actions[0].ready = 5;
-  EXPECT_TRUE(std::isinf(timed_values(problem).values(0, 0)));
+  EXPECT_TRUE(std::isinf(timed_values(problem).values()(0, 0)));
+}
+
+// The scaled auction on small matrices of any sign, with forbidden pairs, against the Hungarian
+// method: within (rows + columns) * epsilon.
+TEST(ScaledAuctionTest, WithinItsBoundOnRandomMatrices) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 300; ++k) {
+    const int rows = 1 + static_cast<int>(rng() % 8), cols = 1 + static_cast<int>(rng() % 8);
+    Eigen::MatrixXd v(rows, cols);
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        v(i, j) = rng() % 5 == 0 ? -std::numeric_limits<double>::infinity()
+                                 : static_cast<double>(rng() % 40) - 10;
+      }
+    }
+    double optimum = 0;
+    optimal_round(v, &optimum);
+    const AuctionRoundResult result = scaled_auction_round(v, 0.01);
+    EXPECT_LE(optimum - assignment_value(v, result.robot_of_action), (rows + cols) * 0.01 + 1e-9)
+        << k;
+    for (int j = 0; j < cols; ++j) {
+      const int i = result.robot_of_action[j];
+      if (i >= 0) {
+        EXPECT_GT(v(i, j), 0);  // never a pair worth nothing
+      }
+    }
+  }
+  EXPECT_THROW(scaled_auction_round(Eigen::MatrixXd::Ones(1, 1), 0), std::invalid_argument);
 }
 
 TEST(TimedValuesTest, OptionsByName) {
@@ -134,24 +164,34 @@ TEST(TimedValuesTest, OptionsByName) {
 }
 
 // The auction on the values of random rounds (prospective and waiting robots, unready actions,
-// deadlines, emergencies) is within rows * epsilon of the Hungarian optimum of the same values.
-TEST(TimedValuesTest, AuctionWithinRowsEpsilonOfTheHungarianOptimum) {
+// deadlines, emergencies) is within (rows + actions) * epsilon of the Hungarian optimum of the
+// same values - the policy's own answer included.
+TEST(TimedValuesTest, AuctionWithinItsBoundOfTheHungarianOptimum) {
   for (const auto& [n, m] : std::vector<std::pair<int, int>>{{5, 5}, {12, 30}, {40, 15}, {60, 60}}) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       const RoundProblem problem = bench::random_timed_round(n, m, seed);
       const TimedValues timed = timed_values(problem);
-      for (int i = 0; i < timed.values.rows(); ++i) {
+      for (int i = 0; i < timed.rows; ++i) {
         for (int j = 0; j < m; ++j) {
-          const double v = timed.values(i, j);
+          const double v = timed.values()(i, j);
           EXPECT_TRUE(v > 0 || v == -std::numeric_limits<double>::infinity());
         }
       }
-      const AuctionRoundResult auction = auction_round(timed.values, problem.epsilon);
+      // The policy's epsilon: the round's, at most epsilon_minutes.
+      const double epsilon = std::min(problem.epsilon, TimedValueOptions{}.epsilon_minutes);
+      const AuctionRoundResult auction = scaled_auction_round(timed.values(), epsilon);
       double optimum = 0;
-      optimal_round(timed.values, &optimum);
-      const double total = assignment_value(timed.values, auction.robot_of_action);
-      EXPECT_LE(optimum - total, timed.values.rows() * problem.epsilon + 1e-6)
-          << n << "x" << m << " seed " << seed;
+      optimal_round(Eigen::MatrixXd(timed.values()), &optimum);
+      const double total = assignment_value(timed.values(), auction.robot_of_action);
+      const double bound = static_cast<double>(timed.rows + m) * epsilon;
+      EXPECT_LE(optimum - total, bound + 1e-6) << n << "x" << m << " seed " << seed;
+      // The policy assigns the real robots' part of that answer.
+      const RoundAssignment answer = make_auction_policy()->allocate(problem);
+      for (int j = 0; j < m; ++j) {
+        const int i = auction.robot_of_action[j];
+        const bool real = i >= 0 && i < n && !problem.robots[i].prospective;
+        EXPECT_EQ(answer.robot_of_action[j], real ? i : -1);
+      }
     }
   }
 }
