@@ -107,8 +107,8 @@ void timed_rounds(const std::vector<std::pair<int, int>>& shapes, int repeats) {
       bids = std::max(bids, answer.iterations);
       rows = static_cast<int>(timed.rows);
     }
-    fmt::print("{:>6} {:>7} {:>6} {:>11.2f} {:>11.2f} {:>8} {:>13.2f} {:>9.4f} {:>9.4f}\n", n,
-               m, rows, 1e3 * best, 1e3 * cpu_best, bids, 1e3 * hungarian_best, gap,
+    fmt::print("{:>6} {:>7} {:>6} {:>11.2f} {:>11.2f} {:>8} {:>13.2f} {:>9.4f} {:>9.4f}\n", n, m,
+               rows, 1e3 * best, 1e3 * cpu_best, bids, 1e3 * hungarian_best, gap,
                (rows + m) * std::min(1.0 / (n + 1), TimedValueOptions{}.epsilon_minutes));
     std::cout.flush();
   }

@@ -85,8 +85,7 @@ void set_timed_value_option(TimedValueOptions& options, const std::string& key,
       used = 0;
     }
     if (used != value.size() || !std::isfinite(number) || number < 0) {
-      throw std::invalid_argument(
-          fmt::format("{}: expected a number >= 0, got '{}'", key, value));
+      throw std::invalid_argument(fmt::format("{}: expected a number >= 0, got '{}'", key, value));
     }
     options.*weight.value = number;
     return;
@@ -132,8 +131,7 @@ TimedValues timed_values(const RoundProblem& problem, const TimedValueOptions& o
   return out;
 }
 
-void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
-                  TimedValues& out) {
+void timed_values(const RoundProblem& problem, const TimedValueOptions& options, TimedValues& out) {
   const int n = static_cast<int>(problem.robots.size());
   const int m = static_cast<int>(problem.actions.size());
   const double now = problem.time;
@@ -164,8 +162,8 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
     takes_part[i] = !robot.prospective || (options.plan_ahead && problem.may_defer);
     if (options.displacement && robot.displaces) {
       displaced_weight[i] = task_weight(robot.displaced_task, now, options);
-      displaced_cost[i] = cost(displaced_weight[i], robot.displaced_task.deadline,
-                               robot.displaced_completion);
+      displaced_cost[i] =
+          cost(displaced_weight[i], robot.displaced_task.deadline, robot.displaced_completion);
     }
   }
 
@@ -240,9 +238,8 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
       if (!(leave > now + options.wake_minutes)) continue;
       out.deferred_action.push_back(j);
       out.wake.push_back(leave);
-      deferred_completion.push_back(options.completion
-                                        ? action.ready + shortest_span[j] + action.tail
-                                        : action.ready);
+      deferred_completion.push_back(
+          options.completion ? action.ready + shortest_span[j] + action.tail : action.ready);
     }
   }
   for (double c : deferred_completion) latest = std::max(latest, c);

@@ -43,13 +43,13 @@ namespace fleetplan::dispatcher {
 
 struct TimedValueOptions {
   // The parts of the value, each of which can be switched off (the ablation in docs/).
-  bool plan_ahead = true;       // prospective rows of busy robots win actions for later
-  bool defer_unready = true;    // deferral rows for actions that are not ready
-  bool waiting_cost = true;     // a robot that would arrive before the action is ready pays
-  bool deadlines = true;        // lateness and the miss penalty in f_j
-  bool aging = true;            // w_j grows with the task's age
-  bool displacement = true;     // the delay a win causes to held work counts
-  bool completion = true;       // off: C_ij is the start S_ij (only when the robot can begin)
+  bool plan_ahead = true;     // prospective rows of busy robots win actions for later
+  bool defer_unready = true;  // deferral rows for actions that are not ready
+  bool waiting_cost = true;   // a robot that would arrive before the action is ready pays
+  bool deadlines = true;      // lateness and the miss penalty in f_j
+  bool aging = true;          // w_j grows with the task's age
+  bool displacement = true;   // the delay a win causes to held work counts
+  bool completion = true;     // off: C_ij is the start S_ij (only when the robot can begin)
 
   double emergency_weight = 8;  // a minute of an emergency task against one of a normal task
   double wait_weight = 0.5;     // a robot-minute spent waiting, in task-minutes
@@ -79,8 +79,7 @@ struct TimedValues {
 
 TimedValues timed_values(const RoundProblem& problem, const TimedValueOptions& options = {});
 // The same into `out`, reusing its storage when it is large enough.
-void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
-                  TimedValues& out);
+void timed_values(const RoundProblem& problem, const TimedValueOptions& options, TimedValues& out);
 
 // The cost f_j(C) above for one task at the round's time (exposed for tests and reports).
 double completion_cost(const TaskTiming& task, double completion, double now,

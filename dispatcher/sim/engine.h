@@ -298,7 +298,7 @@ class Engine {
   std::map<std::string, int> capability_ids_;
   std::vector<int> open_reps_;  // offered group representatives, in release order
   std::vector<char> dirty_;     // robots to re-decide after this batch
-  double wake_queued_ = -1;  // the latest kWake in the queue (no second one before it)
+  double wake_queued_ = -1;     // the latest kWake in the queue (no second one before it)
   int wakes_in_queue_ = 0;
   std::uint64_t estimate_stamp_ = 0;
   std::vector<Estimate> estimates_;  // per action

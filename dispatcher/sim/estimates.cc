@@ -248,9 +248,9 @@ void Engine::fill_round_times(RoundProblem& problem) {
       problem.span(i, j) = group_duration[j] + (speed > 0 ? group_distance[j] / speed : 0);
       if (held >= 0 && !after_held) {
         const int last = actions_[id].group.back();
-        const double back = std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +
-                            travel_minutes(r, actions_[last].action->location,
-                                           actions_[held].action->location);
+        const double back =
+            std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +
+            travel_minutes(r, actions_[last].action->location, actions_[held].action->location);
         // The held action would have started at its ready time (a waiting robot is there), or
         // goes on now (an executing one is paused).
         const double would_start =

@@ -172,7 +172,8 @@ int Engine::allocation_round(bool may_defer) {
   problem.epsilon = epsilon_;
   // In a simulation whose queue holds nothing but rounds asked for, no event would make an action
   // put off any readier: nothing may be put off (in live mode the robots' reports are the events).
-  problem.may_defer = may_defer && (external_ || queue_.size() > static_cast<std::size_t>(wakes_in_queue_));
+  problem.may_defer =
+      may_defer && (external_ || queue_.size() > static_cast<std::size_t>(wakes_in_queue_));
   bool emergency_offered = false;
   for (int id : open_reps_) {
     const Task& task = scenario_.tasks[actions_[id].task];

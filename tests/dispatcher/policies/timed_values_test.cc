@@ -66,7 +66,8 @@ TEST(TimedValuesTest, ALateTaskIsServedAsEarlyAsPossible) {
   const TimedValueOptions options;
   const TimedValues timed = timed_values(problem, options);
   EXPECT_GT(timed.values()(0, 0), 0);
-  EXPECT_NEAR(timed.values()(1, 0) - timed.values()(0, 0), 10 * (1 + options.lateness_weight), 1e-9);
+  EXPECT_NEAR(timed.values()(1, 0) - timed.values()(0, 0), 10 * (1 + options.lateness_weight),
+              1e-9);
   EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
 }
 
@@ -167,7 +168,8 @@ TEST(TimedValuesTest, OptionsByName) {
 // deadlines, emergencies) is within (rows + actions) * epsilon of the Hungarian optimum of the
 // same values - the policy's own answer included.
 TEST(TimedValuesTest, AuctionWithinItsBoundOfTheHungarianOptimum) {
-  for (const auto& [n, m] : std::vector<std::pair<int, int>>{{5, 5}, {12, 30}, {40, 15}, {60, 60}}) {
+  for (const auto& [n, m] :
+       std::vector<std::pair<int, int>>{{5, 5}, {12, 30}, {40, 15}, {60, 60}}) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       const RoundProblem problem = bench::random_timed_round(n, m, seed);
       const TimedValues timed = timed_values(problem);

@@ -14,10 +14,11 @@ using namespace testing;
 
 // Task A at 0: the arm picks at (0,0) for 10 min, then a move at (2,0) (1 min). Task B at 3: a
 // move at (2,2) (2 min). near at (0,0), far at (10,0).
-// The paper's auction (auction-paper): near wins A's move (d 2 vs 8), arrives at 2 and waits. At 3 it is waiting, so
-// Available: it wins B (v = 10 - 2 against 10 - 8.25), travels 3..5, executes 5..7, returns
-// 7..9, waits 9..10 for the pick, executes 10..11. Its waiting time: (2..3) + (9..10) = 2.
-// Greedy: near is locked while it waits (2..10: 8 min); far serves B: 3..11.25, then 11.25..13.25.
+// The paper's auction (auction-paper): near wins A's move (d 2 vs 8), arrives at 2 and waits. At 3
+// it is waiting, so Available: it wins B (v = 10 - 2 against 10 - 8.25), travels 3..5,
+// executes 5..7, returns 7..9, waits 9..10 for the pick, executes 10..11. Its waiting time: (2..3)
+// + (9..10) = 2. Greedy: near is locked while it waits (2..10: 8 min); far serves B: 3..11.25,
+// then 11.25..13.25.
 Scenario waiting_robot_scenario() {
   Scenario scenario;
   scenario.robots = {mobile("near", 0, 0), mobile("far", 10, 0), arm("arm", 0, 0, 1)};
