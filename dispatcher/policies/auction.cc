@@ -1,15 +1,18 @@
-// The default policy, `auction`: every round is the forward auction with epsilon-scaling of
-// scaled_auction.h on the time values of timed_values.h (minutes of task completion saved),
-// with prospective rows for busy robots and deferral rows for actions that are not ready. Only
-// real robots' wins are assignments; a prospective robot's or a deferral row's win leaves the
-// action on offer.
+// The default policy, `auction`: every round is a forward auction (auction_round.h, or with
+// epsilon-scaling, scaled_auction.h, when the plain one turns into a price war) on the values
+// of timed_values.h (minutes of task completion saved), with prospective rows for busy robots
+// and deferral rows for actions that are not ready. Only real robots' wins are assignments; a
+// prospective robot's or a deferral row's win leaves the action on offer.
 #include <algorithm>
 
+#include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/scaled_auction.h"
 #include "dispatcher/policies/timed_values.h"
 
 namespace fleetplan::dispatcher {
 namespace {
+
+constexpr long long kPlainBidsPerEntry = 8;
 
 class AuctionPolicy : public Policy {
  public:
@@ -22,7 +25,11 @@ class AuctionPolicy : public Policy {
     const TimedValues& timed = timed_;
     double epsilon = problem.epsilon;
     if (options_.epsilon_minutes > 0) epsilon = std::min(epsilon, options_.epsilon_minutes);
-    const AuctionRoundResult result = scaled_auction_round(timed.values(), epsilon);
+    // The plain forward auction first; a round that turns into a price war (more bids than a
+    // few per row and action) is solved again with epsilon-scaling.
+    AuctionRoundResult result = auction_round(
+        timed.values(), epsilon, kPlainBidsPerEntry * (timed.rows + timed.cols));
+    if (!result.complete) result = scaled_auction_round(timed.values(), epsilon);
     const int n = static_cast<int>(problem.robots.size());
     RoundAssignment answer;
     answer.robot_of_action.assign(problem.actions.size(), -1);

@@ -22,7 +22,8 @@ using Offers = std::vector<std::vector<Offer>>;
 constexpr int kSorted = 32;
 
 // The auction from an empty assignment at the given prices (algorithm 1, Jacobi form).
-void run_phase(const Offers& offers, double epsilon, AuctionRoundResult& result) {
+void run_phase(const Offers& offers, double epsilon, long long max_bids,
+               AuctionRoundResult& result) {
   const int n = static_cast<int>(offers.size());
   const int m = static_cast<int>(result.prices.size());
   Eigen::VectorXd& prices = result.prices;
@@ -39,6 +40,10 @@ void run_phase(const Offers& offers, double epsilon, AuctionRoundResult& result)
   std::vector<char> won(n, 0);
 
   while (!free_robots.empty()) {
+    if (max_bids >= 0 && result.bids > max_bids) {
+      result.complete = false;
+      return;
+    }
     ++result.iterations;
     touched.clear();
     still_free.clear();
@@ -105,7 +110,8 @@ void run_phase(const Offers& offers, double epsilon, AuctionRoundResult& result)
 
 }  // namespace
 
-AuctionRoundResult auction_round(const Eigen::MatrixXd& values, double epsilon) {
+AuctionRoundResult auction_round(const Eigen::Ref<const Eigen::MatrixXd>& values, double epsilon,
+                                 long long max_bids) {
   if (!(epsilon > 0)) throw std::invalid_argument("auction_round: epsilon must be positive");
   const int n = static_cast<int>(values.rows());
   const int m = static_cast<int>(values.cols());
@@ -130,7 +136,7 @@ AuctionRoundResult auction_round(const Eigen::MatrixXd& values, double epsilon) 
   }
   AuctionRoundResult result;
   result.prices = Eigen::VectorXd::Zero(m);
-  run_phase(offers, epsilon, result);
+  run_phase(offers, epsilon, max_bids, result);
   return result;
 }
 

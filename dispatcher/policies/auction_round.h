@@ -33,10 +33,14 @@ struct AuctionRoundResult {
   Eigen::VectorXd prices;
   int bids = 0;
   int iterations = 0;  // Jacobi iterations (all free robots bid once)
+  bool complete = true;  // false: stopped at max_bids, the assignment is not a solution
 };
 
 // values: robots x actions, v_ij; -infinity where robot i may not bid on action j.
-// epsilon > 0.
-AuctionRoundResult auction_round(const Eigen::MatrixXd& values, double epsilon);
+// epsilon > 0. max_bids >= 0: give up after that many bids (complete = false) - the default
+// auction tries this single phase first and solves with epsilon-scaling (scaled_auction.h) the
+// rounds that turn into price wars.
+AuctionRoundResult auction_round(const Eigen::Ref<const Eigen::MatrixXd>& values, double epsilon,
+                                 long long max_bids = -1);
 
 }  // namespace fleetplan::dispatcher

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "bench/dispatch/random_fleet.h"
+#include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/hungarian.h"
 #include "dispatcher/policies/scaled_auction.h"
 
@@ -181,16 +182,26 @@ TEST(TimedValuesTest, AuctionWithinItsBoundOfTheHungarianOptimum) {
       }
       // The policy's epsilon: the round's, at most epsilon_minutes.
       const double epsilon = std::min(problem.epsilon, TimedValueOptions{}.epsilon_minutes);
-      const AuctionRoundResult auction = scaled_auction_round(timed.values(), epsilon);
       double optimum = 0;
       optimal_round(Eigen::MatrixXd(timed.values()), &optimum);
-      const double total = assignment_value(timed.values(), auction.robot_of_action);
-      const double bound = static_cast<double>(timed.rows + m) * epsilon;
-      EXPECT_LE(optimum - total, bound + 1e-6) << n << "x" << m << " seed " << seed;
-      // The policy assigns the real robots' part of that answer.
+      // Both solvers the policy uses: the plain auction (within rows * epsilon) and the one with
+      // epsilon-scaling (within (rows + actions) * epsilon).
+      const AuctionRoundResult plain = auction_round(timed.values(), epsilon);
+      const AuctionRoundResult scaled = scaled_auction_round(timed.values(), epsilon);
+      EXPECT_LE(optimum - assignment_value(timed.values(), plain.robot_of_action),
+                timed.rows * epsilon + 1e-6)
+          << n << "x" << m << " seed " << seed;
+      EXPECT_LE(optimum - assignment_value(timed.values(), scaled.robot_of_action),
+                (timed.rows + m) * epsilon + 1e-6)
+          << n << "x" << m << " seed " << seed;
+      // The policy assigns the real robots' part of the one it used: the plain auction unless
+      // that took more than 8 bids per row and action.
+      const AuctionRoundResult capped =
+          auction_round(timed.values(), epsilon, 8LL * (timed.rows + timed.cols));
+      const AuctionRoundResult& used = capped.complete ? capped : scaled;
       const RoundAssignment answer = make_auction_policy()->allocate(problem);
       for (int j = 0; j < m; ++j) {
-        const int i = auction.robot_of_action[j];
+        const int i = used.robot_of_action[j];
         const bool real = i >= 0 && i < n && !problem.robots[i].prospective;
         EXPECT_EQ(answer.robot_of_action[j], real ? i : -1);
       }
