@@ -38,6 +38,7 @@
 #include "bench/common/bench_util.h"
 #include "bench/common/command_line.h"
 #include "dispatcher/policies/policy.h"
+#include "bench/optimum/optimum.h"
 #include "dispatcher/sim/simulator.h"
 #include "lower_bound.h"
 #include "workload.h"
@@ -79,7 +80,28 @@ struct Run {
   std::vector<std::string> not_done;  // "task: reason" of the first actions not done
   // Mean completion / mean lower bound over the done tasks; -1 when none is done.
   double bound_ratio() const { return summed_bound > 0 ? summed_completion / summed_bound : -1; }
+  // Small instances (kOptimumRobots, kOptimumTasks, no emergencies): the clairvoyant optimum of
+  // the seed's scenario (bench/optimum), the same for every policy; -1 when not computed.
+  double optimum_mean = -1;
+  bool optimum_proven = false;
+  // Mean completion / the optimum's, when every task was done; -1 otherwise.
+  double optimum_ratio() const {
+    return optimum_mean > 0 && tasks_done == tasks ? mean_completion / optimum_mean : -1;
+  }
 };
+
+// Instances this small get the clairvoyant optimum (bench/optimum/optimum.h), searched for at
+// most kOptimumSeconds each.
+constexpr int kOptimumRobots = 4;
+constexpr int kOptimumTasks = 8;
+constexpr double kOptimumSeconds = 10;
+
+bool optimum_applies(const Scenario& scenario) {
+  return static_cast<int>(scenario.robots.size()) <= kOptimumRobots &&
+         static_cast<int>(scenario.tasks.size()) <= kOptimumTasks && scenario.events.empty() &&
+         std::none_of(scenario.tasks.begin(), scenario.tasks.end(),
+                      [](const Task& t) { return t.is_emergency(); });
+}
 
 // A metric the win rates compare.
 struct MetricSpec {
@@ -185,6 +207,15 @@ FamilyResult run_family(const WorkloadFamily& family, std::uint64_t first_seed, 
       std::vector<Run> runs;
       for (const std::string& policy : policies) {
         runs.push_back(simulate_one(scenario, bounds, policy, specs.at(policy)));
+      }
+      if (optimum_applies(scenario)) {
+        bench::OptimumOptions limits;
+        limits.time_limit_seconds = kOptimumSeconds;
+        const bench::OptimumResult optimum = bench::clairvoyant_optimum(scenario, limits);
+        for (Run& run : runs) {
+          run.optimum_mean = optimum.mean_completion;
+          run.optimum_proven = optimum.proven;
+        }
       }
       const std::lock_guard<std::mutex> lock(mutex);
       for (const Run& run : runs) {
@@ -306,6 +337,40 @@ int policy_index(const std::vector<std::string>& policies, const std::string& na
   return it == policies.end() ? -1 : static_cast<int>(it - policies.begin());
 }
 
+// Median and 90th percentile of a policy's mean completion / the clairvoyant optimum, over the
+// seeds that have one (and where the policy did every task).
+std::vector<double> optimum_ratios(const FamilyResult& result, std::size_t p) {
+  std::vector<double> ratios;
+  for (const std::vector<Run>& runs : result.runs) {
+    if (p < runs.size() && runs[p].optimum_ratio() > 0) ratios.push_back(runs[p].optimum_ratio());
+  }
+  std::sort(ratios.begin(), ratios.end());
+  return ratios;
+}
+
+double quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return -1;
+  return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5)];
+}
+
+void print_optimum(const FamilyResult& result, const std::vector<std::string>& policies) {
+  int with = 0, proven = 0;
+  for (const std::vector<Run>& runs : result.runs) {
+    if (runs.empty() || runs[0].optimum_mean < 0) continue;
+    ++with;
+    proven += runs[0].optimum_proven;
+  }
+  if (with == 0) return;
+  fmt::print("mean completion / clairvoyant optimum ({} seeds, {} proven optimal):\n", with,
+             proven);
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    const std::vector<double> ratios = optimum_ratios(result, p);
+    fmt::print("  {:<24} median {:>6}  p90 {:>6}  ({} seeds)\n", policies[p],
+               fleetplan::bench::num(quantile(ratios, 0.5), 3),
+               fleetplan::bench::num(quantile(ratios, 0.9), 3), ratios.size());
+  }
+}
+
 void print_family(const FamilyResult& result, const std::vector<std::string>& policies) {
   const WorkloadFamily& f = result.family;
   fmt::print("\n== {}: {} ({} seeds, {:.1f} s)\n", f.name, f.description, result.runs.size(),
@@ -323,6 +388,7 @@ void print_family(const FamilyResult& result, const std::vector<std::string>& po
                a.deadline_misses, a.makespan, fleetplan::bench::num(a.bound_ratio, 2), a.violations,
                a.cpu_seconds);
   }
+  print_optimum(result, policies);
   const int reference = policy_index(policies, kReference);
   if (reference < 0 || policies.size() < 2) return;
   std::string heading = fmt::format("{:<26}", kReference + " no worse than");
@@ -434,6 +500,9 @@ nlohmann::json family_json(const FamilyResult& result, const std::vector<std::st
                       {"actions_not_done", r.actions_not_done},
                       {"not_done_first", r.not_done},
                       {"cpu_seconds", r.cpu_seconds},
+                      {"optimum_mean_completion", r.optimum_mean},
+                      {"optimum_proven", r.optimum_proven},
+                      {"completion_over_optimum", r.optimum_ratio()},
                       {"violations", r.violations}});
     }
   }
