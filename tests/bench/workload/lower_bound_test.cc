@@ -12,24 +12,20 @@
 #include "bench/workload/workload.h"
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/simulator.h"
+#include "tests/dispatcher/sim/builders.h"
 #include "tests/bench/workload/family_param.h"
 
 namespace fleetplan::dispatcher::bench {
 namespace {
 
-Location at(double x, double y) {
-  Location location;
-  location.point = {x, y};
-  return location;
-}
+using testing::at;
+using testing::mobile;
 
+// A robot of any kind: the simulator tests' builder (tests/dispatcher/sim/builders.h), with a
+// reach for fixed ones.
 Robot robot(const std::string& name, double x, double y, double speed,
             std::map<std::string, double> capabilities, double reach = 0) {
-  Robot r;
-  r.name = name;
-  r.capabilities = std::move(capabilities);
-  r.start = at(x, y);
-  r.speed = speed;
+  Robot r = mobile(name, x, y, speed, std::move(capabilities));
   r.reach = reach;
   return r;
 }
