@@ -9,6 +9,8 @@
 // Decisions:
 // - Time is the process CPU time of the search: the machine is shared, wall time says less.
 // - A policy that leaves a task undone on an instance is counted in `undone`, not in its ratio.
+// - --no-travel-before-release: the optimum under OptimumOptions::travel_before_release false
+//   (still a lower bound of every policy: the simulator's robots never set off before a release).
 #include <fmt/format.h>
 #include <boost/program_options.hpp>
 
@@ -72,6 +74,8 @@ int main(int argc, char** argv) {
       "seeds", po::value<int>()->default_value(20), "instances per size (seeds 1..n)")(
       "road-map", "on the road map (a 4 x 4 grid) instead of the plane")(
       "time-limit", po::value<double>()->default_value(60), "seconds per optimum")(
+      "no-travel-before-release",
+      "robots set off towards an action only once its task is released (as the simulator's)")(
       "no-policies", "skip the simulations");
   po::variables_map vm;
   if (const int code =
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
   const bool policies = !vm.count("no-policies");
   OptimumOptions limits;
   limits.time_limit_seconds = vm["time-limit"].as<double>();
+  limits.travel_before_release = vm.count("no-travel-before-release") == 0;
   const std::vector<std::string> names = policy_names();
 
   std::string header =

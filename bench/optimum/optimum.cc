@@ -30,6 +30,38 @@
 //   bound_robots_gain()), so the bound cut only drops subtrees no better than the
 //   incumbent. When a limit stops the search, every schedule not yet ruled out lies in a
 //   subtree left unsearched, so the least bound of those (or the incumbent) bounds the optimum.
+//
+// Without travel before release (OptimumOptions::travel_before_release false), x starts on r at
+// max(max(release_x, free_r) + trip, predecessors' ends): still non-decreasing in every input
+// (some optimal schedule is semi-active), and a robot's state is still its place and end. But a
+// robot now moves only towards its next action, so an action can be a robot's way to stand at
+// a place early. Write T for a robot's trips, rel for releases. Rule by rule:
+// - Canonical order: two zero-duration actions of one robot at one instant no longer swap (the
+//   second may have set off from the first's place at its release; from the place before, it
+//   would arrive later), so zero-duration actions at one instant go in any order (zero_tie()):
+//   sort by (start, end) and order such ties as the graph and the robots' sequences ask (the
+//   schedule is feasible, so that is possible). Appended starts still never decrease.
+// - Left shift: after b, x starts at max(max(rel_x, end_b) + T(b, x), ...), so the rule asks
+//   max(rel_x, end_b) + T(b, x) <= s. And taking b out of S (robot q, between a and c) may
+//   delay c: its start max(max(rel_c, end_b) + T(b, c), ...) becomes max(max(rel_c, end_a) +
+//   T(a, c), ...). As end_b >= start_b >= max(rel_b, end_a) + T(a, b), the triangle inequality
+//   gives end_a + T(a, c) <= end_b + T(b, c), and rel_c + T(a, c) <= end_b + T(b, c) if rel_c
+//   <= rel_b or rel_c <= end_a, or if T(a, c) <= T(b, c). At the node, a is x or after x on r
+//   (end_a >= s + x's duration) or, on q != r, q's last placed action (end and place known) or
+//   an unplaced one (end_a >= s). shift_keeps_trips() asks this for every unplaced c that q
+//   may do; then every action after b is no later either, by induction.
+// - Symmetry: unchanged (a robot's future depends on its kind, place and end only).
+// - Memory: a robot of P1 at p1 by e1, P2's at p2 by e2 >= e1 + T(p1, p2). To start each next
+//   action c no later, max(rel_c, e1) + T(p1, c) <= max(rel_c, e2) + T(p2, c) suffices that
+//   max(rel_c, e1) + T(p1, p2) <= max(rel_c, e2): true if T(p1, p2) = 0 or if rel_c + T(p1, p2)
+//   <= e2 for every open task (the same open tasks in both: same key). dominates() asks that.
+// - Bounds: a schedule under this rule is feasible under the other (each start is at least the
+//   release and the robot's free time plus the trip), and each bound holds for every feasible
+//   completion starting no earlier than the floor, semi-active or not (optimum_bounds.cc), so
+//   they all stay valid - weaker only where they let travel overlap the time before a release.
+//   The per-task bound adds that an action starts no earlier than its release plus the least
+//   trip into its place (from a robot's place or an unplaced action's: trips_in()).
+// - Heuristics: they append at earliest(), which applies the rule: their schedules are feasible.
 #include "bench/optimum/optimum.h"
 
 #include <algorithm>
@@ -51,7 +83,10 @@ constexpr double kShiftSlack = 1e-9;  // the left-shift rule cuts only with this
 }  // namespace
 
 Search::Search(const Model& model, const OptimumOptions& options)
-    : model_(model), options_(options), started_(std::chrono::steady_clock::now()) {
+    : model_(model),
+      options_(options),
+      ahead_(options.travel_before_release),
+      started_(std::chrono::steady_clock::now()) {
   const int robots = model.robots;
   const std::size_t actions = model.actions.size();
   robot_end_.assign(robots, 0.0);
@@ -128,12 +163,52 @@ bool Search::shiftable(int x, int r, double s) const {
         (group_robot_[g] < 0 && model_.groups[g].members.size() == 1 && model_.may_do[r][g]);
     if (!may) continue;
     const double tb = earliest(b, r);
-    if (tb + info.duration + model_.time(r, info.location, model_.actions[x].location) <=
-        s - kShiftSlack) {
+    const ActionInfo& ax = model_.actions[x];
+    double ready = tb + info.duration;  // r done with b, at b's place
+    if (!ahead_) ready = std::max(ready, model_.tasks[ax.task].release);  // sets off for x
+    if (ready + model_.time(r, info.location, ax.location) <= s - kShiftSlack &&
+        (ahead_ || shift_keeps_trips(x, r, s, b))) {
       return true;
     }
   }
   return false;
+}
+
+// Without travel before release: taking b from wherever a completion puts it (robot q, after
+// some a) delays no action c after it on q (the file's header). q is r if b's group is bound
+// to r, else any robot able to do b.
+bool Search::shift_keeps_trips(int x, int r, double s, int b) const {
+  const ActionInfo& bi = model_.actions[b];
+  const double release_b = model_.tasks[bi.task].release;
+  const double x_end = s + model_.actions[x].duration;
+  const int total = static_cast<int>(model_.actions.size());
+  const auto keeps = [&](int q) {
+    for (int c = 0; c < total; ++c) {
+      if (c == b || c == x || robot_of_[c] >= 0) continue;
+      const ActionInfo& ci = model_.actions[c];
+      const int owner = group_robot_[ci.group];
+      if (owner >= 0 ? owner != q : !model_.may_do[q][ci.group]) continue;
+      const double release = model_.tasks[ci.task].release;
+      if (release <= release_b) continue;
+      if (q == r) {
+        if (release <= x_end) continue;  // a is x or after it
+        return false;
+      }
+      if (release > s) return false;  // a may be unplaced, ending at s or later
+      // Or a is q's last placed action.
+      if (release <= robot_end_[q] ||
+          model_.time(q, robot_loc_[q], ci.location) <= model_.time(q, bi.location, ci.location)) {
+        continue;
+      }
+      return false;
+    }
+    return true;
+  };
+  if (group_robot_[bi.group] >= 0) return keeps(r);
+  for (int q : model_.groups[bi.group].robots) {
+    if (!keeps(q)) return false;
+  }
+  return true;
 }
 
 // Symmetry: a lower-index robot of r's kind, at the same place and time, nothing bound to
@@ -195,8 +270,11 @@ void Search::signature() {
       }
     }
   }
+  open_release_ = -kInf;
   for (std::size_t t = 0; t < model_.tasks.size(); ++t) {
-    if (task_left_[t] > 0) values_.push_back(task_end_[t]);
+    if (task_left_[t] == 0) continue;
+    values_.push_back(task_end_[t]);
+    open_release_ = std::max(open_release_, model_.tasks[t].release);
   }
   values_.push_back(cost_);
   values_.push_back(starts_);
@@ -206,9 +284,10 @@ void Search::signature() {
 }
 
 // Whether state `a` dominates state `b` (same key): each robot of a can stand where b's
-// stands by b's end, every end and the cost are no larger, and the cost or the sum of starts
-// is strictly smaller. Then a's sum (values[0]) is no larger either: buckets are sorted by
-// it, so a scan stops early.
+// stands by b's end (without travel before release: also after the latest open release,
+// unless the places are as good as one - the file's header), every end and the cost are no
+// larger, and the cost or the sum of starts is strictly smaller. Then a's sum (values[0]) is
+// no larger either: buckets are sorted by it, so a scan stops early.
 bool Search::dominates(const double* a, const double* b, std::size_t n) const {
   const int robots = model_.robots;
   for (std::size_t k = 1 + 2 * robots; k + 1 < n; ++k) {
@@ -217,7 +296,9 @@ bool Search::dominates(const double* a, const double* b, std::size_t n) const {
   for (int r = 0; r < robots; ++r) {
     const int from = static_cast<int>(a[1 + r]);
     const int to = static_cast<int>(b[1 + r]);
-    if (a[1 + robots + r] + model_.time(r, from, to) > b[1 + robots + r]) return false;
+    const double trip = model_.time(r, from, to);
+    if (a[1 + robots + r] + trip > b[1 + robots + r]) return false;
+    if (!ahead_ && trip > 0 && open_release_ + trip > b[1 + robots + r]) return false;
   }
   return a[n - 2] < b[n - 2] || a[n - 1] < b[n - 1];
 }
@@ -283,7 +364,7 @@ void Search::dfs(int depth) {
     for_robots(x, [&](int r) {
       const double s = earliest(x, r);
       const Key key{s, s + a.duration, a.rank, r};
-      if (key < last_) return;
+      if (key < last_ && !zero_tie(key)) return;
       if (unbound && symmetric_to_lower(r)) return;
       if (shiftable(x, r, s)) return;
       children.push_back(Child{x, r, s, 0});

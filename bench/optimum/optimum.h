@@ -10,7 +10,8 @@
 // the actions of a binding group go to one robot; a robot does one action at a time, without
 // preemption; an action starts once its task is released, its graph predecessors are done and
 // its robot stands at its place; waiting is allowed, and so is travelling ahead of a release
-// (the dispatcher is clairvoyant). Emergencies, priorities and deadlines play no part.
+// (the dispatcher is clairvoyant) unless OptimumOptions::travel_before_release is false.
+// Emergencies, priorities and deadlines play no part.
 //
 // Method: exact depth-first branch and bound, in-process (no MILP solver). A node is a partial
 // schedule: per robot a sequence of actions, each started as early as its sequence, its
@@ -55,6 +56,14 @@ struct OptimumOptions {
   // The first incumbent from list scheduling and local search; false: from the search alone
   // (the tests use it to exercise the search's pruning).
   bool heuristics = true;
+  // Whether a robot may set off towards an action before the action's task is released. true
+  // (the default): it may - the action starts at max(release, robot free + trip, predecessors
+  // done), the clairvoyant model. false: it sets off at max(robot free, release) from its
+  // previous place - the action starts at max(max(release, robot free) + trip, predecessors
+  // done) - as an online dispatcher's robots do (the simulator offers an action only once its
+  // task is released). A robot then moves only towards its next action, so it can stand
+  // anywhere early only by working there; the optimum is never lower than with true.
+  bool travel_before_release = true;
 };
 
 struct ScheduledAction {

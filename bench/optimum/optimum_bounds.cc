@@ -104,6 +104,8 @@ double Search::group_time(int g, int from, int to) const {
 // predecessors' ends - plus the trip between them when both are on one robot for sure (one
 // group, or both bound to it). Robots the state leaves equal (kind, end, place) are tried once.
 // Other tasks are ignored, and so is one robot taking two groups of the task: a relaxation.
+// Without travel before release, also no earlier than its release plus in_ (trips_in()): its
+// robot sets off at the release or later, from its place now or from an unplaced action's.
 void Search::task_bounds(double floor) {
   constexpr int kChoices = 256;
   const int robots = model_.robots;
@@ -161,7 +163,7 @@ double Search::task_completion(int t, double floor) {
     const ActionInfo& a = model_.actions[x];
     const bool bound = group_robot_[a.group] >= 0;
     const int r = bound ? group_robot_[a.group] : chosen_[a.group];
-    double s = std::max(task.release, floor);
+    double s = std::max(ahead_ ? task.release : task.release + in_[x], floor);
     if (r >= 0) {
       s = std::max(s, robot_end_[r] + model_.time(r, robot_loc_[r], a.location));
     } else {
@@ -255,6 +257,24 @@ double Search::bound_robots_gain() {
   return gain;
 }
 
+// Per unplaced action, the least trip into its place that ends right before it (in_): from the
+// place of a robot that may do it now, or from that of another unplaced action that may come
+// right before it on one robot (Model::lead).
+void Search::trips_in() {
+  const int total = static_cast<int>(model_.actions.size());
+  for (int x = 0; x < total; ++x) {
+    if (robot_of_[x] >= 0) continue;
+    const ActionInfo& a = model_.actions[x];
+    double in = kInf;
+    for_robots(x, [&](int r) { in = std::min(in, model_.time(r, robot_loc_[r], a.location)); });
+    const double* lead = &model_.lead[static_cast<std::size_t>(x) * total];
+    for (int y = 0; y < total && in > 0; ++y) {
+      if (robot_of_[y] < 0) in = std::min(in, lead[y]);
+    }
+    in_[x] = in;
+  }
+}
+
 // A lower bound of the cost of every completion of the current state (optimum.h): the larger
 // of the per-task bounds' sum - raised by the robots' queues of bound_robots_gain() - and, per
 // capability (and once for all work on all robots), two machines on the open tasks' remaining
@@ -269,10 +289,20 @@ double Search::bound_robots_gain() {
 // A task completes no earlier than its work plus the least tail after an action of that
 // capability. Sorted task bounds and each machine's sorted completions all bound the sorted
 // completions, so their element-wise maximum does.
+//
+// Without travel before release (optimum.cc's header): every part holds for any feasible
+// completion with starts no earlier than the floor, not only semi-active ones, and a schedule
+// under that rule is feasible under the other - its starts are no earlier than the releases,
+// the predecessors' ends and the robots' ends plus their trips, all the bounds use. Where a
+// part lets a trip overlap the time before a release (the capacity machine's robots available
+// from their ends, the robots' queues, the per-task trips from a robot's end) it only is
+// weaker than it could be, never above the cost. The per-task bound's release plus in_ holds
+// under that rule only, and is used only then.
 double Search::bound() {
   ++nodes_;
   const int tasks = static_cast<int>(model_.tasks.size());
   const double floor = std::max(0.0, last_.start);
+  if (!ahead_) trips_in();  // task_completion() reads in_
   task_bounds(floor);
   double releases = 0;
   double plain = 0;
@@ -283,18 +313,7 @@ double Search::bound() {
   }
   const double base = cost_ - releases;
   if (base + plain >= best_ - tolerance()) return base + plain;  // cut anyway
-  const int total = static_cast<int>(model_.actions.size());
-  for (int x = 0; x < total; ++x) {
-    if (robot_of_[x] >= 0) continue;
-    const ActionInfo& a = model_.actions[x];
-    double in = kInf;
-    for_robots(x, [&](int r) { in = std::min(in, model_.time(r, robot_loc_[r], a.location)); });
-    const double* lead = &model_.lead[static_cast<std::size_t>(x) * total];
-    for (int y = 0; y < total && in > 0; ++y) {
-      if (robot_of_[y] < 0) in = std::min(in, lead[y]);
-    }
-    in_[x] = in;
-  }
+  if (ahead_) trips_in();
   double best = std::max(plain, plain + bound_robots_gain());
   for (int c = -1; c < model_.capabilities; ++c) {
     works_.clear();

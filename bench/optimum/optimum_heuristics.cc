@@ -17,7 +17,8 @@ constexpr double kLocalSearchShare = 0.1;  // of the time limit, at most, for th
 }  // namespace
 
 // List scheduling: repeatedly the free (action, robot) pair that is best by a rule; the best
-// of a few rules is the first incumbent.
+// of a few rules is the first incumbent. Every append (here and in decode()) is at earliest(),
+// which applies OptimumOptions::travel_before_release: the schedules are feasible under it.
 void Search::initial_incumbent() {
   const int total = static_cast<int>(model_.actions.size());
   for (int rule = 0; rule < 3; ++rule) {

@@ -59,13 +59,23 @@ class Search {
     return std::isfinite(best_) ? 1e-9 * std::max(1.0, std::abs(best_)) : 0.0;
   }
 
-  // Earliest start of x on r in the current state (its predecessors are placed).
+  // Earliest start of x on r in the current state (its predecessors are placed): after the
+  // trip from r's place, set off when r is free - or, without travel before release
+  // (OptimumOptions::travel_before_release false), once x's task is released too.
   double earliest(int x, int r) const {
     const ActionInfo& a = model_.actions[x];
-    double s = std::max(model_.tasks[a.task].release,
-                        robot_end_[r] + model_.time(r, robot_loc_[r], a.location));
+    const double release = model_.tasks[a.task].release;
+    const double trip = model_.time(r, robot_loc_[r], a.location);
+    double s =
+        ahead_ ? std::max(release, robot_end_[r] + trip) : std::max(release, robot_end_[r]) + trip;
     for (int p : a.preds) s = std::max(s, end_[p]);
     return s;
+  }
+
+  // Without travel before release, zero-duration actions at one instant may be appended in any
+  // order (optimum.cc, "Canonical order"): whether `key` may follow last_ although it is less.
+  bool zero_tie(const Key& key) const {
+    return !ahead_ && key.end == key.start && last_.start == key.start && last_.end == key.start;
   }
 
   Undo apply(int x, int r, double s) {
@@ -134,6 +144,7 @@ class Search {
 
   // The search and its cuts (optimum.cc).
   bool shiftable(int x, int r, double s) const;
+  bool shift_keeps_trips(int x, int r, double s, int b) const;
   bool symmetric_to_lower(int r) const;
   bool out_of_budget();
   void record();
@@ -145,6 +156,7 @@ class Search {
 
   // The bound (optimum_bounds.cc).
   double group_time(int g, int from, int to) const;
+  void trips_in();
   void task_bounds(double floor);
   double task_completion(int t, double floor);
   double bound_robots_gain();
@@ -158,6 +170,7 @@ class Search {
 
   const Model& model_;
   OptimumOptions options_;
+  bool ahead_ = true;  // options_.travel_before_release
   std::chrono::steady_clock::time_point started_;
 
   // The partial schedule.
@@ -204,6 +217,7 @@ class Search {
   std::size_t memo_bytes_ = 0;
   std::string key_;
   std::vector<double> values_;
+  double open_release_ = 0;  // signature(): the latest release of an open task
 
   std::vector<std::pair<int, Undo>> decoded_;  // decode()'s appends, to undo
 

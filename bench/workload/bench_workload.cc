@@ -82,11 +82,15 @@ struct Run {
   double bound_ratio() const { return summed_bound > 0 ? summed_completion / summed_bound : -1; }
   // Small instances (kOptimumRobots, kOptimumTasks, no emergencies): the clairvoyant optimum of
   // the seed's scenario (bench/optimum), the same for every policy; -1 when not computed.
+  // optimum_mean: robots may set off towards a task before its release (they know it is
+  // coming); online_optimum_mean: only once it is released, as any dispatcher's robots.
   double optimum_mean = -1;
+  double online_optimum_mean = -1;
   bool optimum_proven = false;
-  // Mean completion / the optimum's, when every task was done; -1 otherwise.
-  double optimum_ratio() const {
-    return optimum_mean > 0 && tasks_done == tasks ? mean_completion / optimum_mean : -1;
+  // Mean completion / that optimum's, when every task was done; -1 otherwise.
+  double optimum_ratio(bool online = false) const {
+    const double optimum = online ? online_optimum_mean : optimum_mean;
+    return optimum > 0 && tasks_done == tasks ? mean_completion / optimum : -1;
   }
 };
 
@@ -212,9 +216,12 @@ FamilyResult run_family(const WorkloadFamily& family, std::uint64_t first_seed, 
         bench::OptimumOptions limits;
         limits.time_limit_seconds = kOptimumSeconds;
         const bench::OptimumResult optimum = bench::clairvoyant_optimum(scenario, limits);
+        limits.travel_before_release = false;
+        const bench::OptimumResult online = bench::clairvoyant_optimum(scenario, limits);
         for (Run& run : runs) {
           run.optimum_mean = optimum.mean_completion;
-          run.optimum_proven = optimum.proven;
+          run.online_optimum_mean = online.mean_completion;
+          run.optimum_proven = optimum.proven && online.proven;
         }
       }
       const std::lock_guard<std::mutex> lock(mutex);
@@ -339,10 +346,12 @@ int policy_index(const std::vector<std::string>& policies, const std::string& na
 
 // Median and 90th percentile of a policy's mean completion / the clairvoyant optimum, over the
 // seeds that have one (and where the policy did every task).
-std::vector<double> optimum_ratios(const FamilyResult& result, std::size_t p) {
+std::vector<double> optimum_ratios(const FamilyResult& result, std::size_t p, bool online) {
   std::vector<double> ratios;
   for (const std::vector<Run>& runs : result.runs) {
-    if (p < runs.size() && runs[p].optimum_ratio() > 0) ratios.push_back(runs[p].optimum_ratio());
+    if (p < runs.size() && runs[p].optimum_ratio(online) > 0) {
+      ratios.push_back(runs[p].optimum_ratio(online));
+    }
   }
   std::sort(ratios.begin(), ratios.end());
   return ratios;
@@ -361,13 +370,18 @@ void print_optimum(const FamilyResult& result, const std::vector<std::string>& p
     proven += runs[0].optimum_proven;
   }
   if (with == 0) return;
-  fmt::print("mean completion / clairvoyant optimum ({} seeds, {} proven optimal):\n", with,
-             proven);
+  fmt::print(
+      "mean completion / clairvoyant optimum ({} seeds, {} proven optimal); robots may travel\n"
+      "towards a task before its release | only after it (as online robots):\n",
+      with, proven);
   for (std::size_t p = 0; p < policies.size(); ++p) {
-    const std::vector<double> ratios = optimum_ratios(result, p);
-    fmt::print("  {:<24} median {:>6}  p90 {:>6}  ({} seeds)\n", policies[p],
-               fleetplan::bench::num(quantile(ratios, 0.5), 3),
-               fleetplan::bench::num(quantile(ratios, 0.9), 3), ratios.size());
+    const std::vector<double> ratios = optimum_ratios(result, p, false);
+    const std::vector<double> online = optimum_ratios(result, p, true);
+    fmt::print("  {:<24} median {:>6}  p90 {:>6} | median {:>6}  p90 {:>6}  ({} seeds)\n",
+               policies[p], fleetplan::bench::num(quantile(ratios, 0.5), 3),
+               fleetplan::bench::num(quantile(ratios, 0.9), 3),
+               fleetplan::bench::num(quantile(online, 0.5), 3),
+               fleetplan::bench::num(quantile(online, 0.9), 3), ratios.size());
   }
 }
 
@@ -501,8 +515,10 @@ nlohmann::json family_json(const FamilyResult& result, const std::vector<std::st
                       {"not_done_first", r.not_done},
                       {"cpu_seconds", r.cpu_seconds},
                       {"optimum_mean_completion", r.optimum_mean},
+                      {"no_travel_before_release_optimum_mean_completion", r.online_optimum_mean},
                       {"optimum_proven", r.optimum_proven},
                       {"completion_over_optimum", r.optimum_ratio()},
+                      {"completion_over_no_travel_before_release_optimum", r.optimum_ratio(true)},
                       {"violations", r.violations}});
     }
   }

@@ -1,13 +1,13 @@
-// The clairvoyant optimum (bench/optimum/optimum.h): a hand-made instance, agreement with brute
+// The clairvoyant optimum (bench/optimum/optimum.h): hand-made instances, agreement with brute
 // force on tiny random instances, never worse than a simulated policy, feasible schedules
-// (checked here independently of the search), the limits and what it refuses to model.
+// (checked here independently of the search), the limits and what it refuses to model - with
+// and without travel before release (OptimumOptions::travel_before_release).
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -19,9 +19,14 @@
 #include "bench/optimum/small_instances.h"
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/simulator.h"
+#include "tests/bench/optimum/brute_force.h"
 
 namespace fleetplan::dispatcher::bench {
 namespace {
+
+using testing::BruteForce;
+using testing::may_do;
+using testing::trip;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-6;
@@ -54,19 +59,9 @@ Action act(const std::string& name, const std::string& capability, double x, dou
   return a;
 }
 
-// What the simulator's rules allow a robot to do (sim/rounds.cc, can_ever_do), restated.
-bool may_do(const Scenario& scenario, const Robot& r, const Action& a) {
-  if (r.suitability(a.capability) <= 0) return false;
-  if (r.is_fixed()) return euclidean(r.start.point, a.location.point) <= r.reach + 1e-9;
-  return std::isfinite(scenario.map.distance(r.start, a.location));
-}
-
-double trip(const Scenario& scenario, const Robot& r, const Location& from, const Location& to) {
-  return r.is_fixed() ? 0 : scenario.map.distance(from, to) / r.speed;
-}
-
-// The schedule is feasible under the model and costs what the result says.
-void expect_feasible(const Scenario& scenario, const OptimumResult& result) {
+// The schedule is feasible under the model and costs what the result says; `ahead`: robots may
+// travel before a release (else they set off at max(free, release)).
+void expect_feasible(const Scenario& scenario, const OptimumResult& result, bool ahead = true) {
   std::map<std::pair<int, int>, ScheduledAction> placed;
   for (const ScheduledAction& s : result.schedule) {
     ASSERT_TRUE(s.task >= 0 && s.task < static_cast<int>(scenario.tasks.size()));
@@ -113,7 +108,8 @@ void expect_feasible(const Scenario& scenario, const OptimumResult& result) {
     double free = 0;
     for (const ScheduledAction& s : mine) {
       const Location& where = scenario.tasks[s.task].graph.actions[s.action].location;
-      EXPECT_GE(s.start, free + trip(scenario, rb, here, where) - kEps)
+      const double depart = ahead ? free : std::max(free, scenario.tasks[s.task].release);
+      EXPECT_GE(s.start, depart + trip(scenario, rb, here, where) - kEps)
           << rb.name << " cannot be at " << scenario.tasks[s.task].id << " in time";
       free = s.end;
       here = where;
@@ -126,149 +122,6 @@ void expect_feasible(const Scenario& scenario, const OptimumResult& result) {
     EXPECT_NEAR(result.lower_bound, result.sum_completion, kEps);
   }
 }
-
-// Brute force: every assignment of binding units to able robots, every order of each robot's
-// actions (keeping each task's edges among them), each evaluated as a semi-active schedule.
-class BruteForce {
- public:
-  explicit BruteForce(const Scenario& scenario) : s_(scenario) {
-    for (int t = 0; t < static_cast<int>(s_.tasks.size()); ++t) {
-      std::map<std::string, int> unit_of;
-      for (int a = 0; a < static_cast<int>(s_.tasks[t].graph.actions.size()); ++a) {
-        const std::string& group = s_.tasks[t].graph.actions[a].binding_group;
-        const auto it = group.empty() ? unit_of.end() : unit_of.find(group);
-        if (it != unit_of.end()) {
-          units_[it->second].push_back({t, a});
-          continue;
-        }
-        if (!group.empty()) unit_of[group] = static_cast<int>(units_.size());
-        units_.push_back({{t, a}});
-      }
-    }
-    sequences_.assign(s_.robots.size(), {});
-  }
-
-  double solve() {
-    assign(0);
-    return best_;
-  }
-
- private:
-  using Ref = std::pair<int, int>;  // task, action
-
-  void assign(std::size_t unit) {
-    if (unit == units_.size()) {
-      order(0);
-      return;
-    }
-    for (int r = 0; r < static_cast<int>(s_.robots.size()); ++r) {
-      const bool able = std::all_of(units_[unit].begin(), units_[unit].end(), [&](const Ref& x) {
-        return may_do(s_, s_.robots[r], s_.tasks[x.first].graph.actions[x.second]);
-      });
-      if (!able) continue;
-      for (const Ref& x : units_[unit]) sequences_[r].push_back(x);
-      assign(unit + 1);
-      for (std::size_t i = 0; i < units_[unit].size(); ++i) sequences_[r].pop_back();
-    }
-  }
-
-  bool edge(const Ref& from, const Ref& to) const {
-    if (from.first != to.first) return false;
-    for (const auto& [p, q] : s_.tasks[from.first].graph.edges) {
-      if (p == from.second && q == to.second) return true;
-    }
-    return false;
-  }
-
-  // Every order of robot r's actions whose same-task edges point forward, then the next robot.
-  void order(std::size_t r) {
-    if (r == sequences_.size()) {
-      best_ = std::min(best_, evaluate());
-      return;
-    }
-    std::vector<Ref>& mine = sequences_[r];
-    std::vector<Ref> pool = mine;
-    std::vector<Ref> built;
-    std::vector<char> used(pool.size(), 0);
-    std::function<void()> extend = [&] {
-      if (built.size() == pool.size()) {
-        mine = built;
-        order(r + 1);
-        return;
-      }
-      for (std::size_t i = 0; i < pool.size(); ++i) {
-        if (used[i]) continue;
-        bool blocked = false;
-        for (std::size_t j = 0; j < pool.size(); ++j) {
-          blocked = blocked || (!used[j] && j != i && edge(pool[j], pool[i]));
-        }
-        if (blocked) continue;
-        used[i] = 1;
-        built.push_back(pool[i]);
-        extend();
-        built.pop_back();
-        used[i] = 0;
-      }
-    };
-    extend();
-    mine = pool;
-  }
-
-  // Semi-active times of the sequences; +infinity if they wait on each other in a cycle.
-  double evaluate() const {
-    std::map<Ref, double> end;
-    const int robots = static_cast<int>(sequences_.size());
-    std::vector<std::size_t> next(robots, 0);
-    std::vector<double> free(robots, 0);
-    std::vector<Location> here;
-    for (const Robot& r : s_.robots) here.push_back(r.start);
-    for (bool progress = true; progress;) {
-      progress = false;
-      for (int r = 0; r < robots; ++r) {
-        while (next[r] < sequences_[r].size()) {
-          const Ref x = sequences_[r][next[r]];
-          const Task& task = s_.tasks[x.first];
-          const Action& a = task.graph.actions[x.second];
-          double start =
-              std::max(task.release, free[r] + trip(s_, s_.robots[r], here[r], a.location));
-          bool ready = true;
-          for (const auto& [p, q] : task.graph.edges) {
-            if (q != x.second) continue;
-            const auto it = end.find({x.first, p});
-            if (it == end.end()) {
-              ready = false;
-            } else {
-              start = std::max(start, it->second);
-            }
-          }
-          if (!ready) break;
-          end[x] = start + a.duration;
-          free[r] = start + a.duration;
-          here[r] = a.location;
-          ++next[r];
-          progress = true;
-        }
-      }
-    }
-    for (int r = 0; r < robots; ++r) {
-      if (next[r] < sequences_[r].size()) return kInf;
-    }
-    double sum = 0;
-    for (int t = 0; t < static_cast<int>(s_.tasks.size()); ++t) {
-      double completion = s_.tasks[t].release;
-      for (int a = 0; a < static_cast<int>(s_.tasks[t].graph.actions.size()); ++a) {
-        completion = std::max(completion, end.at({t, a}));
-      }
-      sum += completion - s_.tasks[t].release;
-    }
-    return sum;
-  }
-
-  const Scenario& s_;
-  std::vector<std::vector<Ref>> units_;
-  std::vector<std::vector<Ref>> sequences_;
-  double best_ = kInf;
-};
 
 Task pick_and_carry(const std::string& id, double release, double px, double py, double dx,
                     double dy, double pick, double load, double unload) {
@@ -327,6 +180,134 @@ TEST(ClairvoyantOptimum, HandMadeInstance) {
   }
 }
 
+Task single(const std::string& id, double release, const std::string& capability, double x,
+            double y, double duration) {
+  Task task;
+  task.id = id;
+  task.release = release;
+  task.graph.actions = {act(capability, capability, x, y, duration)};
+  return task;
+}
+
+// A hand-made instance under both rules: the brute force's optimum and the search's (alone and
+// with the heuristics) are `ahead` with travel before release and `later` without it.
+void expect_optima(const Scenario& s, double ahead, double later) {
+  for (bool rule : {true, false}) {
+    const double expected = rule ? ahead : later;
+    EXPECT_NEAR(BruteForce(s, rule).solve(), expected, kEps) << s.name << " " << rule;
+    for (bool heuristics : {false, true}) {
+      OptimumOptions options;
+      options.travel_before_release = rule;
+      options.heuristics = heuristics;
+      const OptimumResult result = clairvoyant_optimum(s, options);
+      EXPECT_TRUE(result.proven) << s.name;
+      EXPECT_NEAR(result.sum_completion, expected, kEps) << s.name << " " << rule << heuristics;
+      expect_feasible(s, result, rule);
+    }
+  }
+}
+
+// Where travelling before a release matters (sums of completion - release, by hand; each with
+// the cut it would catch if that cut ignored the rule - the search alone finds these optima).
+TEST(ClairvoyantOptimum, TravelBeforeReleaseChangesTheOptimum) {
+  // The hand-made instance: M may no longer wait at (0, 3) from 3; it sets off at t1's release
+  // 8 and carries 11-12 (4), H still does t0 by 22: 26 (that comment's alternatives only grow).
+  expect_optima(hand_made(), 23, 26);
+
+  // A waypoint (left shift: taking an action off a robot can delay its next one). R at
+  // (10, 0) (speed 1, carry, lift), the welder Q at (0, 0) (speed 1, carry, weld), an arm A at
+  // (10, 0) (pick, reach 1). tx (release 0): pick at (10, 0), 5 min -> lift there, 1 min; tb
+  // (release 0): carry at (10, 0), 1 min; tc1, tc2 (release 10): weld at (10, 0), 1 min each.
+  // - Ahead: A picks 0-5, R carries 0-1 and lifts 5-6, Q leaves at 0 and welds 10-11, 11-12:
+  //   6 + 1 + 1 + 2 = 10, each task's least (one welder).
+  // - Without: Q could set off to weld only at 10 and weld 20-21, 21-22 (6 + 1 + 11 + 12 =
+  //   30); its only way to be at (10, 0) by 10 is to carry tb there 10-11 (trip 0-10), then
+  //   weld 11-12, 12-13: 6 + 11 + 2 + 3 = 22, the optimum - R idles 0-5 before the lift, and
+  //   the cut "R could carry tb in that gap" would lose it.
+  Scenario s;
+  s.name = "waypoint";
+  s.robots = {robot("R", 10, 0, 1, {{"carry", 1.0}, {"lift", 1.0}}),
+              robot("Q", 0, 0, 1, {{"carry", 1.0}, {"weld", 1.0}}),
+              robot("A", 10, 0, 0, {{"pick", 1.0}}, 1)};
+  Task tx;
+  tx.id = "tx";
+  tx.graph.actions = {act("pick", "pick", 10, 0, 5), act("lift", "lift", 10, 0, 1)};
+  tx.graph.edges = {{0, 1}};
+  s.tasks = {tx, single("tb", 0, "carry", 10, 0, 1), single("tc1", 10, "weld", 10, 0, 1),
+             single("tc2", 10, "weld", 10, 0, 1)};
+  expect_optima(s, 10, 22);
+
+  // The same, Q's waypoint coming after other work. Q starts at (10, 0) too; a1, a2 (release
+  // 0) are welds at (0, 0); tc1..tc3 (release 22) welds at (10, 0); tx and tb as above.
+  // - Ahead: R carries tb 0-1, Q welds the a's 10-12 and is back for the c's 22-25: 36.
+  // - Without: Q welds a1 10-11, a2 11-12 (11 + 12), carries tb 22-23 (23) and welds the c's
+  //   23-26 (2 + 3 + 4): with tx's 6, 61 - the optimum (R carrying tb 0-1: Q leaves (0, 0) at
+  //   22, welds 32-35: 66; Q welding the c's first, the a's 35-37: 86; tb by Q 0-1: 68).
+  s.name = "later waypoint";
+  s.robots[1].start = at(10, 0);
+  s.tasks = {tx, single("tb", 0, "carry", 10, 0, 1), single("a1", 0, "weld", 0, 0, 1),
+             single("a2", 0, "weld", 0, 0, 1)};
+  for (int i = 1; i <= 3; ++i)
+    s.tasks.push_back(single(fmt::format("c{}", i), 22, "weld", 10, 0, 1));
+  expect_optima(s, 36, 61);
+
+  // The same on one robot: R does tb after the lift, on its way to the c's. R alone carries;
+  // tb (release 0) at (11.5, 0), c1..c5 (release 8.5) carries there, tx as above.
+  // - Ahead: tb 1.5-2.5, the lift 5-6, at (11.5, 0) by 7.5, the c's 8.5-13.5: 2.5 + 6 + 15.
+  // - Without: lift 5-6, tb 7.5-8.5 (8.5), the c's 8.5-13.5 (1 + ... + 5): 29.5 - the
+  //   optimum; tb in R's gap 1.5-2.5 before the lift (2.5) leaves R at (10, 0) at 8.5, the c's
+  //   10-15 (2.5 + ... + 6.5): 31.
+  s.name = "own waypoint";
+  s.robots.erase(s.robots.begin() + 1);
+  s.robots[0].capabilities = {{"carry", 1.0}, {"lift", 1.0}};
+  s.tasks = {tx, single("tb", 0, "carry", 11.5, 0, 1)};
+  for (int i = 1; i <= 5; ++i)
+    s.tasks.push_back(single(fmt::format("c{}", i), 8.5, "carry", 11.5, 0, 1));
+  expect_optima(s, 23.5, 29.5);
+
+  // The way back waits for the release (left shift: r's gap is shorter). R at (0, 0) (speed
+  // 1); b (release 2) at (3, 0), x1..x5 (release 10) at (0, 0), 1 min each.
+  // - Ahead: b 3-4 (2), back by 7, the x's 10-15 (1 + ... + 5): 17.
+  // - Without: b first, 5-6 (4), R leaves at 10, the x's 13-18 (4 + ... + 8): 34; the x's
+  //   first, 10-15 (15), b 18-19 (17): 32, the optimum (b between two x's: more) - while the
+  //   cut "R can do b and be back by 10" would lose it.
+  s = Scenario{};
+  s.name = "way back";
+  s.robots = {robot("R", 0, 0, 1, {{"carry", 1.0}})};
+  s.tasks = {single("b", 2, "carry", 3, 0, 1)};
+  for (int i = 1; i <= 5; ++i)
+    s.tasks.push_back(single(fmt::format("x{}", i), 10, "carry", 0, 0, 1));
+  expect_optima(s, 17, 32);
+
+  // Where a robot ends matters (memory: being elsewhere earlier no longer dominates). R at
+  // (0, 0) (speed 1); a1 (release 0) at (0, 0), a2 (release 0) at (5, 0), c1..c3 (release 12)
+  // at (0, 0), 1 min each.
+  // - Ahead: a1 0-1, a2 6-7, back by 12, the c's 12-15: 1 + 7 + 1 + 2 + 3 = 14.
+  // - Without: a1, a2 leave R at (5, 0) by 7, the c's 17-20: 1 + 7 + 6 + 7 + 8 = 29; a2 5-6,
+  //   a1 11-12, the c's 12-15: 6 + 12 + 6 = 24, the optimum (a1, the c's, a2: 28) - while the
+  //   state after a1, a2 (R at (5, 0) by 7, cheaper) would dominate the one after a2, a1 (R at
+  //   (0, 0) by 12) if R could still go back before the c's release.
+  s.name = "where it ends";
+  s.tasks = {single("a1", 0, "carry", 0, 0, 1), single("a2", 0, "carry", 5, 0, 1)};
+  for (int i = 1; i <= 3; ++i)
+    s.tasks.push_back(single(fmt::format("c{}", i), 12, "carry", 0, 0, 1));
+  expect_optima(s, 14, 24);
+
+  // Zero durations at one instant (canonical order). R at (0, 0) (speed 1), an arm at (5, 0)
+  // (pick, reach 1). tx (release 0): pick at (5, 0) -> carry there; ty (release 5): carry at
+  // (5, 0); all of 0 min. Both rules: pick at 0, R carries tx at 5 and ty at 5 (without: from
+  // tx's place, set off at 5): 5 + 0 = 5. ty's carry comes first in the canonical tie-break
+  // (rank 0 < 1), but without travel before release it must follow tx's on R.
+  s.name = "zero tie";
+  s.robots.push_back(robot("A", 5, 0, 0, {{"pick", 1.0}}, 1));
+  tx = Task{};
+  tx.id = "tx";
+  tx.graph.actions = {act("pick", "pick", 5, 0, 0), act("carry", "carry", 5, 0, 0)};
+  tx.graph.edges = {{0, 1}};
+  s.tasks = {tx, single("ty", 5, "carry", 5, 0, 0)};
+  expect_optima(s, 5, 5);
+}
+
 TEST(ClairvoyantOptimum, EmptyScenarioAndEmptyTask) {
   Scenario s;
   s.robots = {robot("M", 0, 0, 1, {{"carry", 1.0}})};
@@ -350,16 +331,21 @@ TEST(ClairvoyantOptimum, EmptyScenarioAndEmptyTask) {
 }
 
 // The search alone (no heuristic incumbent, which on such instances is often optimal already
-// and would hide a wrong cut) and with the heuristics: both the brute force's optimum.
+// and would hide a wrong cut) and with the heuristics: both the brute force's optimum, with
+// and without travel before release.
 void expect_brute_force_optimum(const Scenario& s) {
-  const double brute = BruteForce(s).solve();
-  for (bool heuristics : {false, true}) {
-    OptimumOptions options;
-    options.heuristics = heuristics;
-    const OptimumResult result = clairvoyant_optimum(s, options);
-    ASSERT_TRUE(result.proven) << s.name;
-    EXPECT_NEAR(result.sum_completion, brute, kEps) << s.name << " heuristics " << heuristics;
-    expect_feasible(s, result);
+  for (bool ahead : {true, false}) {
+    const double brute = BruteForce(s, ahead).solve();
+    for (bool heuristics : {false, true}) {
+      OptimumOptions options;
+      options.heuristics = heuristics;
+      options.travel_before_release = ahead;
+      const OptimumResult result = clairvoyant_optimum(s, options);
+      ASSERT_TRUE(result.proven) << s.name;
+      EXPECT_NEAR(result.sum_completion, brute, kEps)
+          << s.name << " heuristics " << heuristics << " ahead " << ahead;
+      expect_feasible(s, result, ahead);
+    }
   }
 }
 
@@ -408,7 +394,32 @@ TEST(ClairvoyantOptimum, AgreesWithBruteForceWithTwinsAndZeroDurations) {
   }
 }
 
-// No policy beats the clairvoyant optimum, and the optimum's schedule is feasible.
+// Without travel before release the optimum is no lower (every such schedule is allowed with
+// it), sometimes higher, and its schedule obeys that rule.
+TEST(ClairvoyantOptimum, NoTravelBeforeReleaseCostsNoLess) {
+  int higher = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SmallInstanceOptions options;
+    options.robots = 2 + static_cast<int>(seed % 3);
+    options.tasks = 4 + static_cast<int>(seed % 4);
+    options.road_map = seed % 2 == 0;
+    options.seed = 300 + seed;
+    const Scenario s = small_instance(options);
+    OptimumOptions online;
+    online.travel_before_release = false;
+    const OptimumResult ahead = clairvoyant_optimum(s);
+    const OptimumResult later = clairvoyant_optimum(s, online);
+    ASSERT_TRUE(ahead.proven && later.proven) << s.name;
+    EXPECT_GE(later.sum_completion, ahead.sum_completion - kEps) << s.name;
+    higher += later.sum_completion > ahead.sum_completion + kEps;
+    expect_feasible(s, ahead);
+    expect_feasible(s, later, false);
+  }
+  EXPECT_GE(higher, 10);
+}
+
+// No policy beats the clairvoyant optimum, with or without travel before release (the
+// simulator's robots set off only after a release), and the optimum's schedule is feasible.
 TEST(ClairvoyantOptimum, NoPolicyDoesBetter) {
   const std::vector<std::string> policies = policy_names();
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
@@ -418,9 +429,14 @@ TEST(ClairvoyantOptimum, NoPolicyDoesBetter) {
     options.road_map = seed % 2 == 1;
     options.seed = 100 + seed;
     const Scenario s = small_instance(options);
-    const OptimumResult result = clairvoyant_optimum(s);
-    ASSERT_TRUE(result.proven) << s.name;
-    expect_feasible(s, result);
+    std::vector<OptimumResult> optima;
+    for (bool ahead : {true, false}) {
+      OptimumOptions rule;
+      rule.travel_before_release = ahead;
+      optima.push_back(clairvoyant_optimum(s, rule));
+      ASSERT_TRUE(optima.back().proven) << s.name;
+      expect_feasible(s, optima.back(), ahead);
+    }
     for (const std::string& policy : policies) {
       SimulationOptions run;
       run.policy = policy;
@@ -430,7 +446,9 @@ TEST(ClairvoyantOptimum, NoPolicyDoesBetter) {
         ASSERT_TRUE(task.done) << s.name << " under " << policy << ": " << task.id;
         sum += task.completion - task.release;
       }
-      EXPECT_LE(result.sum_completion, sum + kEps) << s.name << " under " << policy;
+      for (const OptimumResult& optimum : optima) {
+        EXPECT_LE(optimum.sum_completion, sum + kEps) << s.name << " under " << policy;
+      }
     }
   }
 }
