@@ -37,8 +37,8 @@
 
 #include "bench/common/bench_util.h"
 #include "bench/common/command_line.h"
-#include "dispatcher/policies/policy.h"
 #include "bench/optimum/optimum.h"
+#include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/simulator.h"
 #include "lower_bound.h"
 #include "workload.h"

@@ -14,6 +14,8 @@ namespace {
 constexpr double kNone = -std::numeric_limits<double>::infinity();
 // An action counts as not ready when its predecessors are expected later than this after now.
 constexpr double kReadySlack = 1e-9;
+// Completion times are capped here (minutes; about two million years), so values stay finite.
+constexpr double kLatest = 1e12;
 
 // The paper's bidder rules, with one restriction: a robot busy with a normal action bids only on
 // emergency actions that are ready - those preempt at once. For one that must still wait it
@@ -188,7 +190,8 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
       const double arrival = problem.arrival(i, j);
       const double start = std::max(arrival, action.ready);
       const double span = problem.span(i, j);
-      const double c = options.completion ? start + span + action.tail : start;
+      // Absurd inputs (durations of 1e300 minutes) must not turn values into inf - inf.
+      const double c = std::min(kLatest, options.completion ? start + span + action.tail : start);
       double x = 0;
       if (options.waiting_cost) x += options.wait_weight * std::max(0.0, action.ready - arrival);
       if (displaced_weight[i] > 0 && problem.delay(i, j) > 0) {
@@ -196,10 +199,10 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
                   robot.displaced_completion + problem.delay(i, j)) -
              displaced_cost[i];
       }
-      out_column[i] = -cost(weight[j], deadline, c) - x;
+      out_column[i] = -cost(weight[j], deadline, c) - std::min(kLatest, x);
       // The horizon T: every allowed pair must be worth more than 0. f_j(T) - f_j(C) >=
       // w_j (T - C) (f_j rises at least at w_j per minute), so T > C_ij + extra_ij / w_j will do.
-      latest = std::max(latest, c + x / weight[j]);
+      latest = std::min(kLatest, std::max(latest, c + std::min(kLatest, x) / weight[j]));
       if (!robot.prospective) {
         fastest_travel[j] = std::min(fastest_travel[j], arrival - robot.free_at);
         shortest_span[j] = std::min(shortest_span[j], span);

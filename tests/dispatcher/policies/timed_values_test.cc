@@ -50,6 +50,15 @@ TEST(TimedValuesTest, AFarActionIsWorthTakingAtAnyScale) {
   }
 }
 
+// Absurd durations (1e300 minutes) leave the values finite: the action is still taken.
+TEST(TimedValuesTest, HugeDurationsKeepTheValuesFinite) {
+  const RoundProblem problem = round_with({1, 2}, 1e300);
+  const TimedValues timed = timed_values(problem);
+  EXPECT_TRUE(std::isfinite(timed.values()(0, 0)));
+  EXPECT_GT(timed.values()(0, 0), 0);
+  EXPECT_NE(make_auction_policy()->allocate(problem).robot_of_action[0], -1);
+}
+
 // The value counts minutes: the robot that can finish first wins, and the gap between two
 // robots is the minutes saved.
 TEST(TimedValuesTest, TheRobotThatFinishesFirstWins) {
