@@ -1,7 +1,7 @@
 // fleetplan demo: the README's main job on the bundled files, with no arguments - the paper's
 // experiment 2 planned from PDDL (problems/e2e/paper-exp2-pddl.yaml) and dispatched under every
-// policy (auction, greedy, optimal-round), the comparison printed and the Gantt charts written
-// to ./fleetplan-demo.svg; then the paper's experiment 1 (the factory) the same way
+// policy (auction, auction-paper, greedy, optimal-round), the comparison printed and the Gantt
+// charts written to ./fleetplan-demo.svg; then the paper's experiment 1 (the factory) the same way
 // (./fleetplan-demo-exp1.svg).
 //
 // The bundled files are found, first match wins, in: $FLEETPLAN_DATA_DIR; beside the executable
@@ -92,7 +92,7 @@ int run_demo(const CommandArgs& cmd) {
     if (vm.count("verbose")) run.args.push_back("--verbose");
     if (vm.count("quiet")) run.args.push_back("--quiet");
     if (const int code = run_run(run); code != 0) return code;
-    std::cout << "\nGantt charts (auction, greedy, optimal-round): "
+    std::cout << "\nGantt charts (auction, auction-paper, greedy, optimal-round): "
               << fs::absolute(svg).lexically_normal().string() << "\n\n";
   }
   return 0;

@@ -39,7 +39,7 @@ int run_dispatch(const CommandArgs& cmd) {
   std::string scenario_file, policy = "auction", gantt_file, events_file;
   options.add_options()("scenario", po::value(&scenario_file)->required(), "scenario file (YAML)")(
       "policy,p", po::value(&policy)->default_value(policy),
-      "allocation policy: auction, greedy or optimal-round")(
+      "allocation policy: auction (default), auction-paper, greedy or optimal-round")(
       "gantt", po::value(&gantt_file), "write the Gantt chart to this SVG file")(
       "events", po::value(&events_file), "write the event log to this JSON-lines file")(
       "json", "print one JSON object instead of the metrics table");

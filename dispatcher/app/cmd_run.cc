@@ -190,8 +190,8 @@ int run_run(const CommandArgs& cmd) {
   int threads = -1;
   options.add_options()("scenario", po::value(&scenario_file)->required(), "scenario file (YAML)")(
       "policy", po::value(&policy),
-      "one allocation policy (auction, greedy, optimal-round); default: all, side by side")(
-      "gantt", po::value(&gantt_file), "write the Gantt chart(s) to this SVG file")(
+      "one allocation policy (auction, auction-paper, greedy, optimal-round); default: all, side "
+      "by side")("gantt", po::value(&gantt_file), "write the Gantt chart(s) to this SVG file")(
       "json", "print one JSON object (the report plus `planning`) instead of the tables")(
       "planning-latency", po::value(&latency),
       "when planned actions are offered: none, measured or minutes after the release (default: "

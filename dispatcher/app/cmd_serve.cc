@@ -25,7 +25,7 @@ int run_serve(const CommandArgs& cmd) {
                         "fleet file or scenario (YAML): robots, named locations, tasks released "
                         "as the clock passes them; without it the fleet starts empty")(
       "policy,p", po::value(&policy)->default_value(policy),
-      "allocation policy: auction, greedy or optimal-round")(
+      "allocation policy: auction (default), auction-paper, greedy or optimal-round")(
       "no-summary", "do not write the summary line at the end");
   po::positional_options_description positional;
   positional.add("fleet", 1);
