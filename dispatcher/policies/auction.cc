@@ -19,6 +19,7 @@ class AuctionPolicy : public Policy {
   explicit AuctionPolicy(const TimedValueOptions& options) : options_(options) {}
   std::string name() const override { return "auction"; }
   bool plans_ahead() const override { return options_.plan_ahead; }
+  bool values_time() const override { return true; }
 
   RoundAssignment allocate(const RoundProblem& problem) override {
     timed_values(problem, options_, timed_);

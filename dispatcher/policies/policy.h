@@ -79,7 +79,8 @@ struct RoundProblem {
   // false: nothing may be put off in this round (no event follows it: a quiet fleet's last
   // round), so a policy that plans ahead assigns what it can now.
   bool may_defer = true;
-  // robots x actions, minutes (absolute times), where suitability > 0:
+  // robots x actions, minutes (absolute times), where suitability > 0 - filled only for a
+  // policy that values time (Policy::values_time), empty otherwise:
   // arrival: when robot i could stand at j's location, ready to start (its free_at, then travel
   //   at its own speed; a fixed robot does not travel);
   // span: from the start of j until i has done j's whole binding group (durations, and travel
@@ -111,6 +112,9 @@ class Policy {
   virtual bool considers(const Candidate& robot, bool emergency_offered) const;
   // Whether the simulator adds a prospective row (Candidate::prospective) for every busy robot.
   virtual bool plans_ahead() const { return false; }
+  // Whether the policy reads the times of the round (arrival, span, delay, ready, tail, the
+  // candidates' free_at and displaced work); the simulator works them out only then.
+  virtual bool values_time() const { return false; }
 };
 
 // Values of eq. 9, v_ij = c_ij * price_base_j * Priority_j - d_ij, under the bidder rules:

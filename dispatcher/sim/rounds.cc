@@ -237,7 +237,7 @@ int Engine::allocation_round(bool may_defer) {
       problem.distance(i, j) = bid_distance(r, id);
     }
   }
-  fill_round_times(problem);
+  if (policy_->values_time()) fill_round_times(problem);
   const RoundAssignment answer = policy_->allocate(problem);
   int assigned = 0;
   for (int j = 0; j < m; ++j) {
