@@ -13,6 +13,8 @@
 // external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
 // faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join).
 // temporal_demands.cc: separated actions and reserved (present) robots of temporal plans.
+// estimates.cc: expected finishes, robots' free times and the per-pair times of a round, for
+//               policies that value time (policies/timed_values.h).
 #pragma once
 
 #include <cstdint>

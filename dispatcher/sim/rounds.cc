@@ -1,5 +1,7 @@
-// Allocation rounds: what is on offer, who may take part, the matrices of eq. 9, applying the
-// policy's answer; and the check at release that somebody can ever do an action.
+// Allocation rounds: what is on offer, who may take part (and, for a policy that plans ahead,
+// the busy robots' prospective rows), the matrices of eq. 9 and the times (estimates.cc),
+// applying the policy's answer and the round it asks for later; and the check at release that
+// somebody can ever do an action.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
