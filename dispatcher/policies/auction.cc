@@ -12,8 +12,6 @@
 namespace fleetplan::dispatcher {
 namespace {
 
-constexpr long long kPlainBidsPerEntry = 8;
-
 class AuctionPolicy : public Policy {
  public:
   explicit AuctionPolicy(const TimedValueOptions& options) : options_(options) {}
@@ -29,7 +27,7 @@ class AuctionPolicy : public Policy {
     // The plain forward auction first; a round that turns into a price war (more bids than a
     // few per row and action) is solved again with epsilon-scaling.
     AuctionRoundResult result = auction_round(
-        timed.values(), epsilon, kPlainBidsPerEntry * (timed.rows + timed.cols));
+        timed.values(), epsilon, kPlainAuctionBidsPerEntry * (timed.rows + timed.cols));
     if (!result.complete) result = scaled_auction_round(timed.values(), epsilon);
     const int n = static_cast<int>(problem.robots.size());
     RoundAssignment answer;

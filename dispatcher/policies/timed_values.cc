@@ -62,6 +62,16 @@ constexpr Weight kWeights[] = {
     {"epsilon_minutes", &TimedValueOptions::epsilon_minutes},
 };
 
+// f(C) of the header for a task of weight w.
+double weighted_cost(double weight, double deadline, double completion, double now,
+                     const TimedValueOptions& options) {
+  double cost = weight * (completion - now);
+  if (options.deadlines && completion > deadline) {
+    cost += weight * (options.lateness_weight * (completion - deadline) + options.miss_penalty);
+  }
+  return cost;
+}
+
 }  // namespace
 
 void set_timed_value_option(TimedValueOptions& options, const std::string& key,
@@ -119,12 +129,7 @@ double task_weight(const TaskTiming& task, double now, const TimedValueOptions& 
 
 double completion_cost(const TaskTiming& task, double completion, double now,
                        const TimedValueOptions& options) {
-  const double w = task_weight(task, now, options);
-  double cost = w * (completion - now);
-  if (options.deadlines && completion > task.deadline) {
-    cost += w * (options.lateness_weight * (completion - task.deadline) + options.miss_penalty);
-  }
-  return cost;
+  return weighted_cost(task_weight(task, now, options), task.deadline, completion, now, options);
 }
 
 TimedValues timed_values(const RoundProblem& problem, const TimedValueOptions& options) {
@@ -147,13 +152,9 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
                        std::max<Eigen::Index>(m, out.storage.cols()));
   }
 
-  // f_j(C) with w_j worked out once per task (completion_cost() is the same, for one call).
+  // f_j(C), with w_j worked out once per task.
   const auto cost = [&](double weight, double deadline, double completion) {
-    double c = weight * (completion - now);
-    if (options.deadlines && completion > deadline) {
-      c += weight * (options.lateness_weight * (completion - deadline) + options.miss_penalty);
-    }
-    return c;
+    return weighted_cost(weight, deadline, completion, now, options);
   };
   std::vector<double> weight(m);
   for (int j = 0; j < m; ++j) weight[j] = task_weight(problem.actions[j].task, now, options);

@@ -87,6 +87,9 @@ double completion_cost(const TaskTiming& task, double completion, double now,
 double task_weight(const TaskTiming& task, double now, const TimedValueOptions& options);
 
 std::unique_ptr<Policy> make_auction_policy(const TimedValueOptions& options);
+// The policy solves a round with the plain forward auction (auction_round.h) unless that takes
+// more than this many bids per row and action; then with epsilon-scaling (scaled_auction.h).
+constexpr long long kPlainAuctionBidsPerEntry = 8;
 
 // The parts of TimedValueOptions by name ("plan_ahead", ..., "completion") and the weights
 // ("emergency_weight", ...): sets one from text ("true"/"false"/"on"/"off", or a number).

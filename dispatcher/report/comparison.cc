@@ -27,10 +27,6 @@ std::optional<double> wait_change_vs_greedy(const std::vector<SimulationResult>&
   return percent_change(greedy->metrics.total_wait, run->metrics.total_wait);
 }
 
-std::optional<double> wait_change_auction_vs_greedy(const std::vector<SimulationResult>& results) {
-  return wait_change_vs_greedy(results, "auction");
-}
-
 std::string format_wait_changes(const std::vector<SimulationResult>& results) {
   std::string parts;
   for (const char* policy : {"auction", "auction-paper"}) {

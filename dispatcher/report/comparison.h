@@ -21,7 +21,6 @@ std::optional<double> percent_change(double reference, double value);
 // auction, `auction-paper`, on experiment 2). nullopt unless both ran and greedy waited.
 std::optional<double> wait_change_vs_greedy(const std::vector<SimulationResult>& results,
                                             const std::string& policy);
-std::optional<double> wait_change_auction_vs_greedy(const std::vector<SimulationResult>& results);
 
 // "total waiting time against greedy: auction -100.0%, auction-paper -81.5%" and a newline, for
 // the auctions that ran; empty if none did (or greedy did not run, or never waited).

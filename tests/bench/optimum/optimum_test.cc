@@ -20,22 +20,20 @@
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/simulator.h"
 #include "tests/bench/optimum/brute_force.h"
+#include "tests/dispatcher/sim/builders.h"
 
 namespace fleetplan::dispatcher::bench {
 namespace {
 
+// Places and actions: the simulator tests' builders (tests/dispatcher/sim/builders.h).
+using dispatcher::testing::act;
+using dispatcher::testing::at;
 using testing::BruteForce;
 using testing::may_do;
 using testing::trip;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-6;
-
-Location at(double x, double y) {
-  Location location;
-  location.point = {x, y};
-  return location;
-}
 
 Robot robot(const std::string& name, double x, double y, double speed,
             std::map<std::string, double> capabilities, double reach = 0) {
@@ -46,17 +44,6 @@ Robot robot(const std::string& name, double x, double y, double speed,
   r.reach = reach;
   r.capabilities = std::move(capabilities);
   return r;
-}
-
-Action act(const std::string& name, const std::string& capability, double x, double y,
-           double duration, const std::string& group = "") {
-  Action a;
-  a.name = name;
-  a.capability = capability;
-  a.location = at(x, y);
-  a.duration = duration;
-  a.binding_group = group;
-  return a;
 }
 
 // The schedule is feasible under the model and costs what the result says; `ahead`: robots may

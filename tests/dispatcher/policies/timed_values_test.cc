@@ -204,9 +204,9 @@ TEST(TimedValuesTest, AuctionWithinItsBoundOfTheHungarianOptimum) {
                 (timed.rows + m) * epsilon + 1e-6)
           << n << "x" << m << " seed " << seed;
       // The policy assigns the real robots' part of the one it used: the plain auction unless
-      // that took more than 8 bids per row and action.
-      const AuctionRoundResult capped =
-          auction_round(timed.values(), epsilon, 8LL * (timed.rows + timed.cols));
+      // that took more than kPlainAuctionBidsPerEntry bids per row and action.
+      const AuctionRoundResult capped = auction_round(
+          timed.values(), epsilon, kPlainAuctionBidsPerEntry * (timed.rows + timed.cols));
       const AuctionRoundResult& used = capped.complete ? capped : scaled;
       const RoundAssignment answer = make_auction_policy()->allocate(problem);
       for (int j = 0; j < m; ++j) {

@@ -74,9 +74,9 @@ TEST(MetricsTable, CompareHasAColumnPerPolicyAndTheChangeAgainstGreedy) {
 
 TEST(Comparison, PercentChangeAgainstGreedy) {
   const std::vector<SimulationResult> runs{sample_run("auction", 1), sample_run("greedy", 4)};
-  ASSERT_TRUE(wait_change_auction_vs_greedy(runs));
-  EXPECT_DOUBLE_EQ(*wait_change_auction_vs_greedy(runs), -75);
-  EXPECT_FALSE(wait_change_auction_vs_greedy({sample_run("auction")}));
+  ASSERT_TRUE(wait_change_vs_greedy(runs, "auction"));
+  EXPECT_DOUBLE_EQ(*wait_change_vs_greedy(runs, "auction"), -75);
+  EXPECT_FALSE(wait_change_vs_greedy({sample_run("auction")}, "auction"));
   EXPECT_FALSE(percent_change(0, 3));
   EXPECT_EQ(find_policy(runs, "greedy"), &runs[1]);
   EXPECT_EQ(find_policy(runs, "optimal-round"), nullptr);
