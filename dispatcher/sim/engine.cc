@@ -110,9 +110,9 @@ SimulationResult Engine::run() {
   bool stopped = false;
   while (true) {
     if (queue_.empty()) {
-      // Quiet fleet, free actions left: one more round, in which nothing may be put off (no
-      // event would follow); the run ends if nobody takes any.
-      if (open_reps_.empty() || allocation_round(false) == 0) break;
+      // Quiet fleet, free actions left: one more round, in which nothing may be put off (the
+      // queue is empty: no event would follow, rounds.cc); the run ends if nobody takes any.
+      if (open_reps_.empty() || allocation_round() == 0) break;
       settle(false);
     } else if (queue_.top().kind == QueuedKind::kRobotEvent && !work_left()) {
       break;  // only fleet events are left, and no work they could change (faults.cc)

@@ -236,9 +236,9 @@ class Engine {
   void propagate_impossible(std::vector<std::pair<int, std::string>> work);
   bool can_ever_do(int robot, int rep) const;
   double bid_distance(int robot, int action) const;
-  // Returns the number of assignments made. may_defer = false: no prospective or deferral rows
-  // (the last round of a quiet fleet, which nothing would follow).
-  int allocation_round(bool may_defer = true);
+  // Returns the number of assignments made. In a simulation whose queue holds no event but
+  // requested rounds (a quiet fleet's last round) nothing may be put off (RoundProblem::may_defer).
+  int allocation_round();
   void assign(int robot, int rep);
 
   // estimates.cc: expected times for policies that value time (policies/timed_values.h)

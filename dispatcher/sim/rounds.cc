@@ -162,7 +162,7 @@ double Engine::bid_distance(int r, int action) const {
   return scenario_.map.distance(current_location(r), where);
 }
 
-int Engine::allocation_round(bool may_defer) {
+int Engine::allocation_round() {
   const auto started = std::chrono::steady_clock::now();
   open_reps_.erase(
       std::remove_if(open_reps_.begin(), open_reps_.end(),
@@ -174,8 +174,7 @@ int Engine::allocation_round(bool may_defer) {
   problem.epsilon = epsilon_;
   // In a simulation whose queue holds nothing but rounds asked for, no event would make an action
   // put off any readier: nothing may be put off (in live mode the robots' reports are the events).
-  problem.may_defer =
-      may_defer && (external_ || queue_.size() > static_cast<std::size_t>(wakes_in_queue_));
+  problem.may_defer = external_ || queue_.size() > static_cast<std::size_t>(wakes_in_queue_);
   bool emergency_offered = false;
   for (int id : open_reps_) {
     const Task& task = scenario_.tasks[actions_[id].task];
