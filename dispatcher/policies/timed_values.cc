@@ -175,8 +175,11 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
   // column: the matrices are column-major.
   auto partial = out.storage.topLeftCorner(n, m);
   partial.setConstant(kNone);
-  std::vector<double> fastest_travel(m, std::numeric_limits<double>::infinity());
-  std::vector<double> shortest_span(m, std::numeric_limits<double>::infinity());
+  // Per action, the deferral option (below): the earliest completion of the robots free now
+  // that could still leave later than wake_minutes from now and arrive when it is ready, each
+  // with its own travel and span, and that robot's latest moment to leave.
+  std::vector<double> deferred_completion(m, std::numeric_limits<double>::infinity());
+  std::vector<double> deferred_leave(m, 0.0);
   std::vector<double> column;
   double latest = now;  // for the horizon, below
   for (int j = 0; j < m; ++j) {
@@ -204,9 +207,15 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
       // The horizon T: every allowed pair must be worth more than 0. f_j(T) - f_j(C) >=
       // w_j (T - C) (f_j rises at least at w_j per minute), so T > C_ij + extra_ij / w_j will do.
       latest = std::min(kLatest, std::max(latest, c + std::min(kLatest, x) / weight[j]));
-      if (!robot.prospective) {
-        fastest_travel[j] = std::min(fastest_travel[j], arrival - robot.free_at);
-        shortest_span[j] = std::min(shortest_span[j], span);
+      if (!robot.prospective && action.ready > now) {
+        const double leave = action.ready - (arrival - robot.free_at);
+        const double later =
+            std::min(kLatest, options.completion ? action.ready + span + action.tail
+                                                 : action.ready);
+        if (leave > now + options.wake_minutes && later < deferred_completion[j]) {
+          deferred_completion[j] = later;
+          deferred_leave[j] = leave;
+        }
       }
     }
     // Each action keeps its best `candidates_per_action` robots (the others cannot matter unless
@@ -231,22 +240,17 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
       }
     }
   }
-  // Deferral rows: actions not ready, for which the fastest robot free now would have to leave
-  // only later than wake_minutes from now to arrive when they are ready.
-  std::vector<double> deferred_completion;
+  // Deferral rows: actions not ready that some robot free now could still reach in time if it
+  // left only later than wake_minutes from now. Each robot's completion is its own (its travel,
+  // its span), so putting off is never valued with one robot's travel and another's span.
   if (options.defer_unready && problem.may_defer) {
     for (int j = 0; j < m; ++j) {
-      const OfferedAction& action = problem.actions[j];
-      if (!std::isfinite(fastest_travel[j])) continue;
-      const double leave = action.ready - fastest_travel[j];
-      if (!(leave > now + options.wake_minutes)) continue;
+      if (!std::isfinite(deferred_completion[j])) continue;
       out.deferred_action.push_back(j);
-      out.wake.push_back(leave);
-      deferred_completion.push_back(
-          options.completion ? action.ready + shortest_span[j] + action.tail : action.ready);
+      out.wake.push_back(deferred_leave[j]);
+      latest = std::max(latest, deferred_completion[j]);
     }
   }
-  for (double c : deferred_completion) latest = std::max(latest, c);
   out.horizon = latest + 1;
 
   const int deferrals = static_cast<int>(out.deferred_action.size());
@@ -261,7 +265,7 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
   for (int k = 0; k < deferrals; ++k) {
     const int j = out.deferred_action[k];
     out.storage(n + k, j) =
-        at_horizon[j] - cost(weight[j], problem.actions[j].task.deadline, deferred_completion[k]);
+        at_horizon[j] - cost(weight[j], problem.actions[j].task.deadline, deferred_completion[j]);
   }
 }
 

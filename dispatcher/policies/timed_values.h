@@ -21,11 +21,12 @@
 // - prospective robots (Candidate::prospective): a busy robot's next free moment. If it wins,
 //   the action stays on offer - it is expected to be done sooner by that robot once free than by
 //   anyone free now;
-// - a deferral row per action that is not ready: the option of deciding again at the moment
-//   the fastest robot free now would have to leave to arrive when the action is ready
-//   (wake_j = ready_j - travel, if that is more than wake_minutes away), with nobody waiting
-//   meanwhile: C = ready_j + span + tail. It is worth what going now would waste in waiting; if
-//   it wins, the policy asks for a round at wake_j (RoundAssignment::wake_at).
+// - a deferral row per action that is not ready: the option of deciding again at the moment a
+//   robot free now would have to leave to arrive when the action is ready (wake_j = ready_j -
+//   travel_ij, if that is more than wake_minutes away), with nobody waiting meanwhile: C =
+//   ready_j + span_ij + tail_j, the earliest such completion over those robots (each with its
+//   own travel and span). It is worth what going now would waste in waiting; if it wins, the
+//   policy asks for a round at that robot's wake_j (RoundAssignment::wake_at).
 // Rows are the candidates first, then the deferral rows (TimedValues::deferred_action).
 // Not allowed: -infinity (the bidder rules of the paper: InNormal robots only on emergency
 // actions, InEmergency ones on nothing, no pair with suitability 0).

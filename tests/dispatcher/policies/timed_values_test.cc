@@ -120,6 +120,22 @@ TEST(TimedValuesTest, AnUnreadyActionIsDecidedJustInTime) {
   EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{0});
 }
 
+// Putting off is valued with one robot's own travel and span, never with the nearest robot's
+// travel and the fastest robot's span: a slow robot 1 minute away (it could still leave later,
+// span 9) and a fast one that must leave now (5 minutes away, span 3), the action ready at 5.
+// Deferring would finish at 5 + 9 = 14, going now with the fast robot at 5 + 3 = 8: it goes.
+TEST(TimedValuesTest, PuttingOffIsValuedWithOneRobotsOwnTimes) {
+  RoundProblem problem = round_with({1, 5});
+  problem.actions[0].ready = 5;
+  problem.span(0, 0) = 9;
+  problem.span(1, 0) = 3;
+  const TimedValues timed = timed_values(problem);
+  ASSERT_EQ(timed.deferred_action, std::vector<int>{0});
+  EXPECT_DOUBLE_EQ(timed.wake[0], 4);  // the slow robot's moment to leave
+  EXPECT_NEAR(timed.values()(1, 0) - timed.values()(2, 0), 14 - 8, 1e-9);
+  EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
+}
+
 // The bidder rules: an InNormal robot bids only on ready emergency actions, InEmergency on none.
 TEST(TimedValuesTest, BusyRobotsBidOnlyOnReadyEmergencies) {
   RoundProblem problem = round_with({1, 1});
