@@ -59,6 +59,21 @@ std::string step_summary(const PlannedTask& task) {
   return text;
 }
 
+// "execution check (docs/world.md): auction 12 steps, 4 goals OK; greedy ..."
+std::string format_execution_checks(const std::vector<dispatcher::SimulationResult>& runs,
+                                    const std::vector<dispatcher::ExecutionReport>& checks) {
+  std::vector<std::string> parts;
+  for (std::size_t r = 0; r < checks.size() && r < runs.size(); ++r) {
+    parts.push_back(fmt::format("{} {} steps, {} goals {}", runs[r].policy, checks[r].steps,
+                                checks[r].goals,
+                                checks[r].ok() ? "OK"
+                                               : fmt::format("{} VIOLATIONS",
+                                                             checks[r].violations.size())));
+  }
+  return fmt::format("execution check (every step possible in the world it changed): {}\n",
+                     fmt::join(parts, "; "));
+}
+
 std::string format_planning_table(const Planning& planned,
                                   const dispatcher::PlanningScenario& input) {
   dispatcher::TextTable table(
@@ -225,7 +240,7 @@ int run_run(const CommandArgs& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
   dispatcher::ReleasePlanner planner(
       input.scenario, input.requests, input.mapping,
-      {threads >= 0 ? threads : input.planner_threads, input.latency});
+      {threads >= 0 ? threads : input.planner_threads, input.latency, input.world()});
   // Every policy runs on the same plans: each task is planned once, when first released.
   std::vector<dispatcher::SimulationResult> runs;
   for (const std::string& p : policies) {
@@ -253,9 +268,21 @@ int run_run(const CommandArgs& cmd) {
     return failure_code(planned);
   }
   bool violated = false;
-  for (const auto& run : runs) {
-    for (const auto& v : dispatcher::check_invariants(scenario, run)) {
+  // The execution check (docs/world.md): each run's steps replayed on the world they changed.
+  std::vector<dispatcher::WorldTask> worlds;
+  if (planner.has_world()) worlds = planner.world_tasks(input.scenario);
+  std::vector<dispatcher::ExecutionReport> checks;
+  for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
+    const dispatcher::SimulationResult& run = runs[r];
+    const dispatcher::Scenario dispatched = planner.planned_scenario(input.scenario, r);
+    for (const auto& v : dispatcher::check_invariants(dispatched, run)) {
       spdlog::error("invariant violated ({}): {}", run.policy, v);
+      violated = true;
+    }
+    if (worlds.empty()) continue;
+    checks.push_back(dispatcher::check_execution(dispatched, worlds, run));
+    for (const auto& v : checks.back().violations) {
+      spdlog::error("execution check failed ({}): {}", run.policy, v);
       violated = true;
     }
   }
@@ -269,12 +296,19 @@ int run_run(const CommandArgs& cmd) {
       }
     }
     report["planning"] = planning_json(planned);
+    report["planning"]["replanned_at_release"] = planner.replanned();
+    for (std::size_t r = 0; r < checks.size(); ++r) {
+      report["policies"][r]["execution_check"] = {{"steps", checks[r].steps},
+                                                  {"goals", checks[r].goals},
+                                                  {"violations", checks[r].violations}};
+    }
     std::cout << report.dump(2) << "\n";
   } else {
     std::cout << dispatcher::format_metrics_table(scenario, runs);
     if (const std::string changes = dispatcher::format_wait_changes(runs); !changes.empty()) {
       std::cout << "\n" << changes;
     }
+    if (!checks.empty()) std::cout << format_execution_checks(runs, checks);
   }
   if (!gantt_file.empty()) {
     dispatcher::write_gantt_svg(gantt_file, scenario, runs);

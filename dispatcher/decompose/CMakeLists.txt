@@ -22,5 +22,5 @@ foreach(lib IN ITEMS fleetplan_pddl fleetplan_ground fleetplan_search fleetplan_
   endif()
 endforeach()
 # release_planner.h gives the simulator's task source (plan at release).
-target_link_libraries(fleetplan_decompose PUBLIC fleetplan_sim)
+target_link_libraries(fleetplan_decompose PUBLIC fleetplan_sim fleetplan_world)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_decompose)

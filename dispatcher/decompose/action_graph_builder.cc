@@ -101,6 +101,7 @@ ActionGraph build_action_graph(const planner::LiftedTask& lifted, const planner:
     action.location =
         decoder.place_of(op, step, op.args.at(decoder.location_argument(op, step, schema)));
     action.duration = decoder.duration(schema_name, schema);
+    action.step = op.name;
     std::string actor;
     if (const int a = decoder.actor_argument(op); a >= 0) {
       const planner::Object& object = lifted.objects[op.args[a]];

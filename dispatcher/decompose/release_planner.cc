@@ -2,8 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
+
+#include "dispatcher/decompose/temporal_task_planner.h"
+#include "planner/pddl/front_end.h"
 
 namespace fleetplan::dispatcher {
 
@@ -35,6 +39,7 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
                                DecomposeMapping mapping, const Options& options)
     : requests_(std::move(requests)),
       latency_(options.latency),
+      scenario_(scenario),
       pool_(std::move(mapping), TaskPlanPool::Options{options.threads}) {
   std::map<std::string, int> task_index;
   for (int i = 0; i < static_cast<int>(scenario.tasks.size()); ++i) {
@@ -47,43 +52,200 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
     }
     request_of_[requests_[i].task_id] = i;
   }
+  const bool goals = std::any_of(requests_.begin(), requests_.end(),
+                                 [](const TaskPlanRequest& r) { return !r.goal.empty(); });
+  if (goals && !options.world.domain_file.empty()) {
+    const std::string domain = planner::pddl::read_file(options.world.domain_file);
+    // A temporal domain has no world yet (docs/world.md): its goals plan from the initial one.
+    if (!is_temporal_domain_text(domain, options.world.domain_file)) {
+      const WorldDescription& w = options.world;
+      world_ = std::make_unique<World>(domain, w.domain_file, w.objects, w.init, w.placeholders);
+      chain_world_ =
+          std::make_unique<World>(domain, w.domain_file, w.objects, w.init, w.placeholders);
+    }
+  }
   // All ahead, in release order: the pool plans the earliest first, as many at once as it has
-  // threads, while the simulation runs.
-  for (const TaskPlanRequest& request : requests_) futures_.push_back(pool_.submit(request));
+  // threads, while the simulation runs. Goal tasks with a world form a chain: each waits for the
+  // one before, whose plan changes the world it is planned from.
+  futures_.resize(requests_.size());
+  ahead_.resize(requests_.size());
+  std::shared_future<Ahead> previous;
+  for (int i = 0; i < static_cast<int>(requests_.size()); ++i) {
+    if (!world_ || requests_[i].goal.empty()) {
+      futures_[i] = pool_.submit(requests_[i]);
+      continue;
+    }
+    const int index = task_index[requests_[i].task_id];
+    ahead_[i] = pool_.run([this, i, index, previous]() -> Ahead {
+      World& world = *chain_world_;
+      // The chain's jobs run one at a time: this one starts on the previous one's result.
+      WorldState state = previous.valid() ? previous.get().after : world.initial_state();
+      Ahead out;
+      out.world = world.facts(state);
+      TaskPlanRequest request = requests_[i];
+      request.problem_text =
+          make_problem_text(world.task().domain_name, problem_name(request.task_id),
+                            world.objects_text(), world.init_text(state), request.goal);
+      out.planned = plan_task(request, pool_.mapping());
+      if (out.planned.ok) {
+        for (const Action& action : out.planned.graph.actions) {
+          world.apply(state, index, world.resolve(action.step));
+        }
+      }
+      out.after = std::move(state);
+      return out;
+    });
+    previous = ahead_[i];
+  }
+}
+
+ReleasePlanner::~ReleasePlanner() {
+  // The chain's jobs use the worlds: wait for them before the members go.
+  for (const auto& future : ahead_) {
+    if (future.valid()) future.wait();
+  }
+}
+
+const PlannedTask& ReleasePlanner::plan_of(int request) const {
+  return ahead_[request].valid() ? ahead_[request].get().planned : futures_[request].get();
 }
 
 TaskSource ReleasePlanner::source() {
-  return [this](int, const Task& task, double) -> std::optional<ReleasedTask> {
-    const auto it = request_of_.find(task.id);
-    if (it == request_of_.end()) return std::nullopt;
-    const auto t0 = std::chrono::steady_clock::now();
-    const PlannedTask& planned = futures_[it->second].get();
-    waited_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ReleasedTask out;
-    out.planned = planned.ok;
-    if (!planned.ok) {
-      out.reason = fmt::format("{}: {}", to_string(planned.failure), planned.error);
-      return out;
-    }
-    out.graph = planned.graph;
-    out.delay = latency_.delay(planned);
-    return out;
+  const int run = static_cast<int>(runs_.size());
+  runs_.emplace_back();
+  return [this, run](int index, const Task& task, double,
+                     const RunProgress& progress) -> std::optional<ReleasedTask> {
+    if (!request_of_.count(task.id)) return std::nullopt;
+    return release(index, task, progress, run);
   };
+}
+
+ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgress& progress,
+                                     int run) {
+  const int i = request_of_.at(task.id);
+  const auto t0 = std::chrono::steady_clock::now();
+  PlannedTask planned = plan_of(i);
+  waited_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string detail;
+  if (ahead_[i].valid()) {
+    // Plan from the world as it is: the prediction must be the run's projection, else plan again.
+    const WorldState now = projection(progress, run);
+    if (world_->facts(now) != ahead_[i].get().world) {
+      TaskPlanRequest request = requests_[i];
+      request.problem_text =
+          make_problem_text(world_->task().domain_name, problem_name(request.task_id),
+                            world_->objects_text(), world_->init_text(now), request.goal);
+      const auto t1 = std::chrono::steady_clock::now();
+      planned = pool_.submit(request).get();
+      waited_seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      ++replanned_;
+      detail = "planned again at its release: the world differs from the one predicted";
+    }
+  }
+  ReleasedTask out;
+  out.planned = planned.ok;
+  out.detail = detail;
+  if (!planned.ok) {
+    out.reason = fmt::format("{}: {}", to_string(planned.failure), planned.error);
+    return out;
+  }
+  out.graph = planned.graph;
+  out.delay = latency_.delay(planned);
+  if (ahead_[i].valid()) out.after = dependencies(scenario_, index, out.graph, progress, run);
+  runs_[run][index] = Given{out.graph, out.after};
+  return out;
+}
+
+WorldState ReleasePlanner::projection(const RunProgress& progress, int run) {
+  WorldState state = world_->initial_state();
+  const std::map<int, Given>& given = runs_[run];
+  auto apply = [&](const std::pair<int, int>& step) {
+    const auto it = given.find(step.first);
+    if (it == given.end()) return;  // not a goal task of this world
+    const int request = request_of_.at(scenario_.tasks[step.first].id);
+    if (!ahead_[request].valid()) return;
+    const Action& action = it->second.graph.actions.at(step.second);
+    if (!action.step.empty()) world_->apply(state, step.first, world_->resolve(action.step));
+  };
+  for (const auto& step : progress.done) apply(step);
+  for (const auto& step : progress.in_flight) apply(step);
+  return state;
+}
+
+std::vector<TaskDependency> ReleasePlanner::dependencies(const Scenario& scenario, int index,
+                                                         const ActionGraph& graph,
+                                                         const RunProgress& progress, int run) {
+  std::vector<StepAccess> mine;
+  for (const Action& action : graph.actions) mine.push_back(world_->access(world_->resolve(action.step)));
+  std::vector<TaskDependency> out;
+  const std::map<int, Given>& given = runs_[run];
+  for (const auto& [task, action_index] : progress.in_flight) {
+    const auto it = given.find(task);
+    if (task == index || it == given.end()) continue;
+    const int request = request_of_.at(scenario.tasks[task].id);
+    if (!ahead_[request].valid()) continue;  // a problem-file task: its own world
+    const Action& before = it->second.graph.actions.at(action_index);
+    const StepAccess access = world_->access(world_->resolve(before.step));
+    for (int a = 0; a < static_cast<int>(mine.size()); ++a) {
+      if (must_follow(access, mine[a])) {
+        out.push_back(TaskDependency{scenario.tasks[task].id, before.name, a});
+      }
+    }
+  }
+  return out;
 }
 
 std::vector<PlannedTask> ReleasePlanner::results() const {
   std::vector<PlannedTask> out;
-  for (const auto& future : futures_) out.push_back(future.get());
+  for (int i = 0; i < static_cast<int>(requests_.size()); ++i) out.push_back(plan_of(i));
   return out;
 }
 
-Scenario ReleasePlanner::planned_scenario(const Scenario& base) const {
+Scenario ReleasePlanner::planned_scenario(const Scenario& base, int run) const {
   Scenario out = base;
-  for (Task& task : out.tasks) {
+  for (int t = 0; t < static_cast<int>(out.tasks.size()); ++t) {
+    Task& task = out.tasks[t];
     const auto it = request_of_.find(task.id);
     if (it == request_of_.end()) continue;
-    const PlannedTask& planned = futures_[it->second].get();
+    if (run >= 0 && run < static_cast<int>(runs_.size())) {
+      if (const auto g = runs_[run].find(t); g != runs_[run].end()) {
+        task.graph = g->second.graph;
+        task.after = g->second.after;
+        continue;
+      }
+    }
+    const PlannedTask& planned = plan_of(it->second);
     task.graph = planned.ok ? planned.graph : ActionGraph{};
+  }
+  return out;
+}
+
+std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
+  std::vector<WorldTask> out(base.tasks.size());
+  if (!world_) return out;
+  for (int t = 0; t < static_cast<int>(base.tasks.size()); ++t) {
+    const auto it = request_of_.find(base.tasks[t].id);
+    if (it == request_of_.end()) continue;
+    const TaskPlanRequest& request = requests_[it->second];
+    if (!request.goal.empty()) {
+      out[t].world = world_.get();
+      out[t].goal = world_->parse_goal(request.goal);
+      continue;
+    }
+    // A problem file: its own objects and :init, its own world (docs/world.md).
+    const std::string domain = planner::pddl::read_file(request.domain_file);
+    const std::string problem = request.problem_text.empty()
+                                    ? planner::pddl::read_file(request.problem_file)
+                                    : request.problem_text;
+    try {
+      own_worlds_.push_back(
+          std::make_unique<World>(domain, request.domain_file, problem, request.problem_file));
+    } catch (const planner::InputError&) {
+      continue;  // not planned either: reported as such
+    }
+    out[t].world = own_worlds_.back().get();
+    out[t].goal = out[t].world->own_goal();
   }
   return out;
 }

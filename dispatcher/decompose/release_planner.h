@@ -7,6 +7,17 @@
 // that share the futures. A task that could not be planned is handed to the simulator as
 // "not planned" with its reason; the simulator reports it and the rest carries on.
 //
+// The world (Options::world, docs/world.md): tasks given as goals are planned from the world as
+// it is at their release, projected with the remaining effects of the tasks in flight. Ahead of
+// the simulation that world is predicted - the initial one with every earlier goal task's plan
+// applied, in release order, which is what the projection is when every step is done - so the
+// pool plans the goal tasks one after another, in a chain, while the simulation runs. At the
+// release the source works out the real projection from the run's progress (the steps done, in
+// the order they finished, then those in flight): when it differs from the prediction (a task
+// could not be planned or done) the task is planned again, there and then, from it. The new
+// plan's steps then get orderings on the steps in flight they depend on (Task::after: they need
+// a fact such a step adds, or would destroy one it needs).
+//
 // Planning latency (pddl.planning_latency): none - the actions are offered at the release, as if
 // planned instantly; <minutes> - a fixed latency; measured - the instance's measured wall time,
 // `scale` simulated seconds per wall second (1: real time), so slow planning shows in the
@@ -15,12 +26,15 @@
 
 #include <future>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "dispatcher/decompose/task_plan_pool.h"
 #include "dispatcher/model/scenario.h"
 #include "dispatcher/sim/simulator.h"
+#include "dispatcher/world/execution_check.h"
+#include "dispatcher/world/world.h"
 
 namespace fleetplan::dispatcher {
 
@@ -39,34 +53,71 @@ class ReleasePlanner {
   struct Options {
     int threads = 0;  // 0: one per core
     PlanningLatency latency;
+    WorldDescription world;  // no domain_file: goals are planned from the initial world
   };
 
   // `requests` name tasks of `scenario` by id, in release order (PlanningScenario::requests).
-  // Throws std::invalid_argument when a request names no task of the scenario.
+  // Throws std::invalid_argument when a request names no task of the scenario, and
+  // planner::InputError when the world does not parse or check.
   ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanRequest> requests,
                  DecomposeMapping mapping, const Options& options);
+  ~ReleasePlanner();
 
   // For SimulationOptions::task_source: gives each requested task's planned graph (or its
   // failure) at its release, waiting for its future only; other tasks keep their graphs. The
   // source refers to this planner, which must outlive the runs; one run at a time (the
-  // simulations of `run` are sequential), while the pool plans in the background.
+  // simulations of `run` are sequential), while the pool plans in the background. Each call
+  // is one run (numbered from 0, for planned_scenario and world_tasks).
   TaskSource source();
 
-  // Waits for every task; in request order.
+  // Waits for every task; in request order. A goal task planned again at its release in some
+  // run keeps its plan ahead here (the run's own is in planned_scenario(base, run)).
   std::vector<PlannedTask> results() const;
-  // The scenario with each planned task's graph (a task not planned keeps an empty graph), for
-  // the reports and the invariant check of runs made with source().
-  Scenario planned_scenario(const Scenario& base) const;
+  // The scenario as run `run` dispatched it: each planned task's graph (a task not planned
+  // keeps an empty graph) and its orderings on earlier tasks, for the reports, the invariant
+  // check and the execution check.
+  Scenario planned_scenario(const Scenario& base, int run = 0) const;
+  // For check_execution(): per task of `base`, its world and goal (goal tasks share the world;
+  // a problem-file task has its own; other tasks none). Empty without a world.
+  std::vector<WorldTask> world_tasks(const Scenario& base);
+  bool has_world() const { return world_ != nullptr; }
+  int replanned() const { return replanned_; }  // goal tasks planned again at their release
   int threads() const { return pool_.threads(); }
   double waited_seconds() const { return waited_seconds_; }  // runs blocked on plans, in total
   const PlanningLatency& latency() const { return latency_; }
 
  private:
+  // A goal task planned ahead: its plan and the predicted world it was planned from.
+  struct Ahead {
+    PlannedTask planned;
+    std::vector<std::string> world;  // World::facts() of the prediction before it
+    WorldState after;                // the prediction with its plan applied
+  };
+  // What one run was given for a task.
+  struct Given {
+    ActionGraph graph;
+    std::vector<TaskDependency> after;
+  };
+  ReleasedTask release(int index, const Task& task, const RunProgress& progress, int run);
+  const PlannedTask& plan_of(int request) const;
+  // The world of the run when task `index` is released: the done steps, then those in flight.
+  WorldState projection(const RunProgress& progress, int run);
+  std::vector<TaskDependency> dependencies(const Scenario& scenario, int index,
+                                           const ActionGraph& graph,
+                                           const RunProgress& progress, int run);
+
   std::vector<TaskPlanRequest> requests_;
   std::map<std::string, int> request_of_;  // task id -> index in requests_
-  std::vector<std::shared_future<PlannedTask>> futures_;
+  std::vector<std::shared_future<PlannedTask>> futures_;  // problem-file tasks (and all, without a world)
+  std::vector<std::shared_future<Ahead>> ahead_;           // goal tasks, with a world
   PlanningLatency latency_;
   double waited_seconds_ = 0;
+  Scenario scenario_;                       // the tasks (ids, releases) the requests name
+  std::unique_ptr<World> world_;            // the simulation's thread
+  std::unique_ptr<World> chain_world_;      // the chain's (one job at a time)
+  std::vector<std::unique_ptr<World>> own_worlds_;  // problem-file tasks', for world_tasks()
+  std::vector<std::map<int, Given>> runs_;  // per run: task index -> what it was given
+  int replanned_ = 0;
   TaskPlanPool pool_;  // last: destroyed (joined) first
 };
 

@@ -9,9 +9,11 @@
 // process-wide (resident set size), so with several threads a limit counts every instance.
 #pragma once
 
+#include <boost/asio/post.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <future>
 #include <memory>
+#include <type_traits>
 
 #include "dispatcher/decompose/task_planner.h"
 
@@ -32,6 +34,10 @@ class TaskPlanPool {
 
   // Queues the request (first come, first planned); never throws for a bad task.
   std::shared_future<PlannedTask> submit(TaskPlanRequest request);
+  // Queues any job (the world's chain of goal tasks, release_planner.h).
+  template <typename F>
+  std::shared_future<std::invoke_result_t<F>> run(F job);
+  const DecomposeMapping& mapping() const { return *mapping_; }
   int threads() const { return threads_; }
 
  private:
@@ -39,5 +45,13 @@ class TaskPlanPool {
   int threads_ = 1;
   boost::asio::thread_pool pool_;
 };
+
+template <typename F>
+std::shared_future<std::invoke_result_t<F>> TaskPlanPool::run(F job) {
+  auto task = std::make_shared<std::packaged_task<std::invoke_result_t<F>()>>(std::move(job));
+  std::shared_future<std::invoke_result_t<F>> result = task->get_future().share();
+  boost::asio::post(pool_, [task] { (*task)(); });
+  return result;
+}
 
 }  // namespace fleetplan::dispatcher

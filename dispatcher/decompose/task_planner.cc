@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cctype>
 #include <chrono>
 #include <exception>
 #include <new>
@@ -138,6 +139,12 @@ std::string make_problem_text(const std::string& domain_name, const std::string&
       "(define (problem {})\n  (:domain {})\n  (:objects {})\n  (:init {})\n"
       "  (:goal {}))\n",
       problem_name, domain_name, objects, init, goal);
+}
+
+std::string problem_name(const std::string& task_id) {
+  std::string name = "task-";
+  for (unsigned char c : task_id) name += std::isalnum(c) ? static_cast<char>(c) : '-';
+  return name;
 }
 
 }  // namespace fleetplan::dispatcher

@@ -253,12 +253,6 @@ void read_placeholders(const YamlField& field, const YamlField& root,
   out.world_init += (out.world_init.empty() ? "" : " ") + text.init;
 }
 
-std::string problem_name(const std::string& task_id) {
-  std::string name = "task-";
-  for (unsigned char c : task_id) name += std::isalnum(c) ? static_cast<char>(c) : '-';
-  return name;
-}
-
 }  // namespace
 
 void read_pddl_section(const YamlField& field, const std::string& scenario_file,
@@ -325,6 +319,15 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
   for (const auto& [name, location] : places.named) out.mapping.places[lower(name)] = location;
 }
 
+WorldDescription PlanningScenario::world() const {
+  WorldDescription out;
+  out.domain_file = domain_file;
+  out.objects = world_objects;
+  out.init = world_init;
+  for (const Placeholder& p : placeholders.robots) out.placeholders.push_back(p.name);
+  return out;
+}
+
 TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
                                const PlanningScenario& planning) {
   TaskPlanRequest request;
@@ -345,9 +348,10 @@ TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
           placeholder_text(planning.placeholders, planning.domain_types, declared_objects(text)));
     }
   } else {
+    request.goal = fields.goal->text();
     request.problem_text =
         make_problem_text(planning.domain_name, problem_name(task.id), planning.world_objects,
-                          planning.world_init, fields.goal->text());
+                          planning.world_init, request.goal);
     // A malformed goal is reported at the goal field rather than in the generated text.
     try {
       planner::pddl::parse_problem(request.problem_text, "goal");

@@ -37,6 +37,9 @@ struct PlanningScenario {
   PlaceholderSet placeholders;  // generated from the fleet's robot types and pddl.placeholders
   // One per PDDL task, in release order (the order of scenario.tasks).
   std::vector<TaskPlanRequest> requests;
+
+  // The world the goal tasks share (docs/world.md).
+  WorldDescription world() const;
 };
 
 // Throws planner::FileError when the file cannot be read, ScenarioError when it is invalid.

@@ -33,6 +33,9 @@ struct Action {
   // latest step before this action is held there, reserved, until this action ends; it must be
   // another robot than this action's (sim/simulator.h, docs/temporal.md).
   std::vector<std::string> present;
+  // The plan step it executes, as the plan prints it ("(pick arm_1 tray pharmacy)"); empty for
+  // an action given by hand. The world (dispatcher/world) applies its effects when it finishes.
+  std::string step;
 };
 
 // An ordering between two actions' start or end points that a finish-start edge cannot express,
@@ -64,6 +67,15 @@ struct ActionGraph {
 
 enum class Priority : int { kNormal = 1, kEmergency = 2 };
 
+// An ordering across tasks (the world's cross-task dependencies, docs/world.md): action
+// `action` of this task starts only when `before_action` of the earlier task `before_task` is
+// done - it needs a fact that step adds, or would destroy one that step still needs.
+struct TaskDependency {
+  std::string before_task;
+  std::string before_action;
+  int action = 0;  // index into this task's graph
+};
+
 struct Task {
   std::string id;
   double release = 0;            // minutes
@@ -72,6 +84,7 @@ struct Task {
   double price_base = 10;  // price_base_j of eq. 9, shared by the task's actions
   std::string description;
   ActionGraph graph;
+  std::vector<TaskDependency> after;  // orderings on actions of earlier tasks
 
   bool is_emergency() const { return priority == Priority::kEmergency; }
 };

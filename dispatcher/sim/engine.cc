@@ -30,6 +30,7 @@ Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool 
     for (TaskRun& task : tasks_) task.from_source = true;
   } else {
     for (int t = 0; t < static_cast<int>(scenario_.tasks.size()); ++t) index_task(t);
+    for (int t = 0; t < static_cast<int>(scenario_.tasks.size()); ++t) link_dependencies(t);
   }
   for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
     push(scenario_.tasks[t].release, QueuedKind::kRelease, t, 0);
@@ -206,18 +207,68 @@ void Engine::settle(bool trigger) {
 
 bool Engine::take_from_source(int t, double* delay, std::string* detail) {
   tasks_[t].from_source = false;
-  std::optional<ReleasedTask> given = options_.task_source(t, scenario_.tasks[t], now_);
+  std::optional<ReleasedTask> given =
+      options_.task_source(t, scenario_.tasks[t], now_, progress());
   if (given && !given->planned) {
     tasks_[t].reason = "not planned: " + given->reason;
     return false;
   }
   if (given) {
     scenario_.tasks[t].graph = std::move(given->graph);
+    scenario_.tasks[t].after = std::move(given->after);
     *delay = std::max(0.0, given->delay);
     *detail = std::move(given->detail);
   }
   index_task(t);
+  link_dependencies(t);
   return true;
+}
+
+RunProgress Engine::progress() const {
+  RunProgress out;
+  out.done = done_steps_;
+  std::vector<int> released;
+  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+    if (tasks_[t].released) released.push_back(t);
+  }
+  std::stable_sort(released.begin(), released.end(), [&](int a, int b) {
+    return scenario_.tasks[a].release < scenario_.tasks[b].release;
+  });
+  for (int t : released) {
+    std::vector<int> ids;
+    for (int id : tasks_[t].actions) {
+      const ActionStatus status = actions_[id].status;
+      if (status != ActionStatus::kDone && status != ActionStatus::kImpossible) ids.push_back(id);
+    }
+    std::sort(ids.begin(), ids.end(),
+              [&](int a, int b) { return actions_[a].topo_rank < actions_[b].topo_rank; });
+    for (int id : ids) out.in_flight.emplace_back(t, actions_[id].index);
+  }
+  return out;
+}
+
+void Engine::link_dependencies(int t) {
+  const Task& task = scenario_.tasks[t];
+  for (const TaskDependency& d : task.after) {
+    int before = -1;
+    for (int u = 0; u < static_cast<int>(scenario_.tasks.size()) && before < 0; ++u) {
+      if (u == t || scenario_.tasks[u].id != d.before_task) continue;
+      for (int id : tasks_[u].actions) {
+        if (actions_[id].action->name == d.before_action) before = id;
+      }
+    }
+    if (before < 0 || d.action < 0 || d.action >= static_cast<int>(tasks_[t].actions.size())) {
+      throw std::invalid_argument(fmt::format("task {}: an ordering on {}/{}, which is not an "
+                                              "action of a task indexed before it",
+                                              task.id, d.before_task, d.before_action));
+    }
+    const int after = tasks_[t].actions[d.action];
+    ActionState& first = actions_[before];
+    if (first.status == ActionStatus::kDone) continue;
+    first.successors.push_back(after);
+    actions_[after].predecessors.push_back(before);
+    ++actions_[after].preds_left;
+  }
 }
 
 void Engine::release(int t) {
@@ -248,6 +299,17 @@ void Engine::release(int t) {
 void Engine::offer(int t) {
   TaskRun& task = tasks_[t];
   for (int id : task.actions) actions_[id].status = ActionStatus::kOpen;
+  // An ordering on an action of an earlier task that can no longer be done (Task::after).
+  std::vector<std::pair<int, std::string>> waits;
+  for (int id : task.actions) {
+    for (int p : actions_[id].predecessors) {
+      if (actions_[p].status != ActionStatus::kImpossible) continue;
+      waits.emplace_back(id, fmt::format("waits for {}/{}, which cannot be done",
+                                         scenario_.tasks[actions_[p].task].id,
+                                         actions_[p].action->name));
+    }
+  }
+  if (!waits.empty()) propagate_impossible(std::move(waits));
   mark_impossible(t);
   std::vector<int> reps;
   for (int id : task.actions) {

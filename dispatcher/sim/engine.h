@@ -205,6 +205,9 @@ class Engine {
   void offer(int task);  // its actions go on offer (at release, or after a planning latency)
   // Plan at release: the task's graph from options_.task_source, indexed; false if not planned.
   bool take_from_source(int task, double* delay, std::string* detail);
+  RunProgress progress() const;
+  // Task::after: the task's actions wait for actions of earlier tasks (global ids linked).
+  void link_dependencies(int task);
   void arrive(int robot);
   void finish(int robot);
   void advance(int robot);
@@ -291,6 +294,7 @@ class Engine {
   std::unique_ptr<Policy> policy_;
   double epsilon_ = 0;
   double now_ = 0;
+  std::vector<std::pair<int, int>> done_steps_;  // (task, action) in the order they finished
   std::uint64_t seq_ = 0;
   std::priority_queue<QueuedEvent, std::vector<QueuedEvent>, std::greater<>> queue_;
   std::vector<ActionState> actions_;

@@ -165,6 +165,7 @@ void Engine::finish(int r) {
   state.holding = false;
   close_segment(r);
   state.status = ActionStatus::kDone;
+  done_steps_.emplace_back(state.task, state.index);
   state.remaining = 0;
   state.end = now_;
   robot.agenda.erase(std::find(robot.agenda.begin(), robot.agenda.end(), id));

@@ -20,6 +20,7 @@ int Engine::add_task(Task task) {
   scenario_.tasks.push_back(std::move(task));
   const int t = static_cast<int>(scenario_.tasks.size()) - 1;
   index_task(t);
+  link_dependencies(t);
   release(t);
   settle(true);
   return t;

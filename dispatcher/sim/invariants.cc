@@ -269,6 +269,17 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
                          after->action, after->start, before->action));
       }
     }
+    // Orderings on actions of earlier tasks (Task::after, the world's dependencies).
+    for (const TaskDependency& d : task.after) {
+      if (d.action < 0 || d.action >= static_cast<int>(graph.actions.size())) continue;
+      const ActionOutcome* before = outcomes[{d.before_task, d.before_action}];
+      const ActionOutcome* after = outcomes[{task.id, graph.actions[d.action].name}];
+      if (!before || !after || !after->done) continue;
+      if (!before->done || after->start < before->end - kSlack) {
+        fail(fmt::format("{}/{} started at {} before {}/{} of an earlier task was done", task.id,
+                         after->action, after->start, d.before_task, d.before_action));
+      }
+    }
     // Timed orderings: `to`'s start/end not before `from`'s (first start, end).
     for (const TimedOrdering& o : graph.timed_orderings) {
       if (o.from < 0 || o.to < 0 || o.from >= static_cast<int>(graph.actions.size()) ||

@@ -50,6 +50,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dispatcher/model/scenario.h"
@@ -62,16 +63,26 @@ namespace fleetplan::dispatcher {
 struct ReleasedTask {
   bool planned = true;  // false: the task could not be planned (`reason`); it gets no actions
   ActionGraph graph;    // its actions, replacing the scenario's (empty) graph
+  std::vector<TaskDependency> after;  // its actions' orderings on actions of earlier tasks
   double delay = 0;     // simulated minutes from the release until its actions are offered
   std::string reason;   // why not planned, e.g. "unsolvable: ..."
   std::string detail;   // added to the task's release event, e.g. "planned in 0.003 s"
 };
+// What a task source sees of the run when it is asked for a task (plan from the world as it is,
+// docs/world.md): steps as (task index, action index).
+struct RunProgress {
+  std::vector<std::pair<int, int>> done;  // finished, in the order they finished
+  // Released and neither done nor impossible: each task's in topological order, the tasks in
+  // the order they were released.
+  std::vector<std::pair<int, int>> in_flight;
+};
 // Called once per run for each task, at its release, in release order, with the simulated time
-// (and at the end of the run for a task the run never released, so that its actions are
-// reported); it may block, e.g. until the task is planned. nullopt: the task keeps the
-// scenario's graph.
-using TaskSource =
-    std::function<std::optional<ReleasedTask>(int index, const Task& task, double now)>;
+// and the run's progress (and at the end of the run for a task the run never released, so that
+// its actions are reported); it may block, e.g. until the task is planned. nullopt: the task
+// keeps the scenario's graph.
+using TaskSource = std::function<std::optional<ReleasedTask>(int index, const Task& task,
+                                                             double now,
+                                                             const RunProgress& progress)>;
 
 struct SimulationOptions {
   std::string policy = "auction";  // see policy_names()

@@ -41,7 +41,8 @@ struct RecordingSource {
   std::vector<std::string> calls;
   std::vector<double> times;
   TaskSource source(std::map<std::string, ReleasedTask> special = {}) {
-    return [this, special](int, const Task& task, double now) -> std::optional<ReleasedTask> {
+    return [this, special](int, const Task& task, double now,
+                           const RunProgress&) -> std::optional<ReleasedTask> {
       calls.push_back(task.id);
       times.push_back(now);
       if (auto it = special.find(task.id); it != special.end()) return it->second;
@@ -139,7 +140,8 @@ TEST(ReleasePlanningTest, SourceMayLeaveTasksTheirGraphs) {
   Scenario scenario = sourced_scenario();
   scenario.tasks[0].graph.actions = {act("own", "move", 1, 0, 1)};
   SimulationOptions options;
-  options.task_source = [](int, const Task& task, double) -> std::optional<ReleasedTask> {
+  options.task_source = [](int, const Task& task, double,
+                            const RunProgress&) -> std::optional<ReleasedTask> {
     if (task.id == "a") return std::nullopt;
     ReleasedTask out;
     out.graph.actions = {act("go", "move", 5, 0, 2)};
