@@ -178,19 +178,30 @@ std::vector<TaskDependency> ReleasePlanner::dependencies(const Scenario& scenari
                                                          const RunProgress& progress, int run) {
   std::vector<StepAccess> mine;
   for (const Action& action : graph.actions) mine.push_back(world_->access(world_->resolve(action.step)));
+  const int request = request_of_.at(scenario.tasks[index].id);
+  auto parsed = goals_.find(request);
+  if (parsed == goals_.end()) {
+    parsed = goals_.emplace(request, world_->parse_goal(requests_[request].goal)).first;
+  }
+  const StepAccess goal = world_->access(parsed->second);
   std::vector<TaskDependency> out;
   const std::map<int, Given>& given = runs_[run];
   for (const auto& [task, action_index] : progress.in_flight) {
     const auto it = given.find(task);
     if (task == index || it == given.end()) continue;
-    const int request = request_of_.at(scenario.tasks[task].id);
-    if (!ahead_[request].valid()) continue;  // a problem-file task: its own world
+    if (!ahead_[request_of_.at(scenario.tasks[task].id)].valid()) continue;  // its own world
     const Action& before = it->second.graph.actions.at(action_index);
     const StepAccess access = world_->access(world_->resolve(before.step));
     for (int a = 0; a < static_cast<int>(mine.size()); ++a) {
       if (must_follow(access, mine[a])) {
         out.push_back(TaskDependency{scenario.tasks[task].id, before.name, a});
       }
+    }
+    // The goal may count on the step too (all of it, when the plan is empty): the task is done
+    // only once that step is.
+    if (must_follow(access, goal)) {
+      out.push_back(
+          TaskDependency{scenario.tasks[task].id, before.name, TaskDependency::kTaskCompletion});
     }
   }
   return out;
@@ -230,7 +241,11 @@ std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
     const TaskPlanRequest& request = requests_[it->second];
     if (!request.goal.empty()) {
       out[t].world = world_.get();
-      out[t].goal = world_->parse_goal(request.goal);
+      auto parsed = goals_.find(it->second);
+      if (parsed == goals_.end()) {
+        parsed = goals_.emplace(it->second, world_->parse_goal(request.goal)).first;
+      }
+      out[t].goal = parsed->second;
       continue;
     }
     // A problem file: its own objects and :init, its own world (docs/world.md).

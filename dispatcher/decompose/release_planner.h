@@ -117,6 +117,7 @@ class ReleasePlanner {
   std::unique_ptr<World> chain_world_;      // the chain's (one job at a time)
   std::vector<std::unique_ptr<World>> own_worlds_;  // problem-file tasks', for world_tasks()
   std::vector<std::map<int, Given>> runs_;  // per run: task index -> what it was given
+  std::map<int, planner::Formula> goals_;   // per goal request, parsed in world_ once
   int replanned_ = 0;
   TaskPlanPool pool_;  // last: destroyed (joined) first
 };

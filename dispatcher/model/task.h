@@ -73,7 +73,10 @@ enum class Priority : int { kNormal = 1, kEmergency = 2 };
 struct TaskDependency {
   std::string before_task;
   std::string before_action;
-  int action = 0;  // index into this task's graph
+  // Index into this task's graph, or kTaskCompletion: the task is done only once that step is
+  // done (its goal counts on what the step adds - also a task whose plan is empty).
+  int action = 0;
+  static constexpr int kTaskCompletion = -1;
 };
 
 struct Task {

@@ -257,14 +257,22 @@ void Engine::link_dependencies(int t) {
         if (actions_[id].action->name == d.before_action) before = id;
       }
     }
-    if (before < 0 || d.action < 0 || d.action >= static_cast<int>(tasks_[t].actions.size())) {
+    const bool on_completion = d.action == TaskDependency::kTaskCompletion;
+    if (before < 0 ||
+        (!on_completion && (d.action < 0 || d.action >= static_cast<int>(tasks_[t].actions.size())))) {
       throw std::invalid_argument(fmt::format("task {}: an ordering on {}/{}, which is not an "
                                               "action of a task indexed before it",
                                               task.id, d.before_task, d.before_action));
     }
-    const int after = tasks_[t].actions[d.action];
     ActionState& first = actions_[before];
     if (first.status == ActionStatus::kDone) continue;
+    if (on_completion) {
+      first.completion_waiters.push_back(t);
+      tasks_[t].awaits.push_back(before);
+      ++tasks_[t].left;  // done when its own actions and these are
+      continue;
+    }
+    const int after = tasks_[t].actions[d.action];
     first.successors.push_back(after);
     actions_[after].predecessors.push_back(before);
     ++actions_[after].preds_left;

@@ -66,6 +66,8 @@ struct ActionState {
   int partial_robot = -1;
   double partial_remaining = 0;
   std::vector<int> exec_segments;
+  // Tasks whose completion waits for this action (Task::after, TaskDependency::kTaskCompletion).
+  std::vector<int> completion_waiters;
   // Timed orderings (ActionGraph::timed_orderings, temporal plans): this action may start only
   // when start_waits is 0, and may end only when end_waits is 0 - at the end of its duration
   // it holds (a wait segment, still executing) until then. on_start / on_end: the orderings
@@ -121,6 +123,7 @@ struct TaskRun {
   bool from_source = false;  // plan at release: its graph still comes from the task source
   bool temporal = false;     // its graph asks something of the allocation (separation.h)
   std::string reason;        // why it has no actions: "not planned: ..."
+  std::vector<int> awaits;   // steps of other tasks its completion waits for (Task::after)
 };
 
 // Per-round memo of estimates.cc: an action's expected finish, and the longest chain of
@@ -208,6 +211,7 @@ class Engine {
   RunProgress progress() const;
   // Task::after: the task's actions wait for actions of earlier tasks (global ids linked).
   void link_dependencies(int task);
+  void step_done_for(int task);  // execution.cc
   void arrive(int robot);
   void finish(int robot);
   void advance(int robot);

@@ -175,18 +175,8 @@ void Engine::finish(int r) {
   reserve(r, id);            // a companion step: r stays for the action it serves
   release_reservations(id);  // robots reserved for this one are free
   for (int succ : state.successors) --actions_[succ].preds_left;
-  TaskRun& task = tasks_[state.task];
-  if (--task.left == 0) {
-    task.done = true;
-    task.completion = now_;
-    emit_task(EventKind::kTaskCompleted, state.task);
-    const double deadline = scenario_.tasks[state.task].deadline;
-    if (now_ > deadline) {
-      task.missed = true;
-      emit_task(EventKind::kDeadlineMissed, state.task,
-                fmt::format("finished at {:.3f}, deadline {:.3f}", now_, deadline));
-    }
-  }
+  step_done_for(state.task);
+  for (int waiter : state.completion_waiters) step_done_for(waiter);
   // A finished predecessor may let any robot start: everybody not executing re-decides.
   for (int other = 0; other < static_cast<int>(robots_.size()); ++other) {
     if (robots_[other].state != RobotState::kExecuting &&
@@ -243,6 +233,21 @@ void Engine::close_segment(int r) {
     }
   }
   result_.segments.push_back(std::move(segment));
+}
+
+// One of the steps task t waits for is done (its own action, or one its completion awaits).
+void Engine::step_done_for(int t) {
+  TaskRun& task = tasks_[t];
+  if (--task.left != 0 || !task.released) return;  // before its release: offer() sees it
+  task.done = true;
+  task.completion = now_;
+  emit_task(EventKind::kTaskCompleted, t);
+  const double deadline = scenario_.tasks[t].deadline;
+  if (now_ > deadline) {
+    task.missed = true;
+    emit_task(EventKind::kDeadlineMissed, t,
+              fmt::format("finished at {:.3f}, deadline {:.3f}", now_, deadline));
+  }
 }
 
 }  // namespace fleetplan::dispatcher::sim_detail

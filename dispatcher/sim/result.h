@@ -74,7 +74,9 @@ struct TaskOutcome {
   double completion = -1;   // when its last action finished; -1 if not done
   bool done = false;
   bool deadline_missed = false;
-  std::string reason;  // why it has no actions: "not planned: <why>" (plan at release)
+  // Why it was not done where no action of it says: "not planned: <why>" (plan at release), or
+  // "its goal counts on <task>/<action>, which cannot be done" (docs/world.md).
+  std::string reason;
 };
 
 struct RobotMetrics {

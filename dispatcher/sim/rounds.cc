@@ -140,6 +140,12 @@ void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work)
     state.reason = reason;
     emit(EventKind::kActionUnassignable, -1, id, reason);
     release_reservations(id);
+    for (int waiter : state.completion_waiters) {
+      if (!tasks_[waiter].reason.empty()) continue;
+      tasks_[waiter].reason =
+          fmt::format("its goal counts on {}/{}, which cannot be done ({})",
+                      scenario_.tasks[state.task].id, state.action->name, reason);
+    }
     const std::string because =
         fmt::format("depends on an action that cannot be done ({})", state.action->name);
     for (int succ : state.successors) work.emplace_back(succ, because);

@@ -131,7 +131,7 @@ class Replay {
     running_.erase(it);
     for (const Running& other : running_) {
       if (tasks_[other.task].world != at->world) continue;
-      if (opposite(done.effects, other.effects)) {
+      if (opposite(*at->world, done.effects, other.effects, done.task == other.task)) {
         fail(e, fmt::format("{} and {} overlap and write one fact in opposite directions",
                             at->step.text, step_name(other)));
       }
@@ -154,10 +154,13 @@ class Replay {
     }
   }
 
-  static bool opposite(const World::Effects& a, const World::Effects& b) {
-    auto meets = [](const std::vector<planner::GroundAtom>& xs,
-                    const std::vector<planner::GroundAtom>& ys) {
+  // Two tasks' placeholder facts are different facts (each task has its own mobile_1).
+  static bool opposite(const World& world, const World::Effects& a, const World::Effects& b,
+                       bool same_task) {
+    auto meets = [&](const std::vector<planner::GroundAtom>& xs,
+                     const std::vector<planner::GroundAtom>& ys) {
       for (const auto& x : xs) {
+        if (!same_task && world.is_own(x)) continue;
         if (std::find(ys.begin(), ys.end(), x) != ys.end()) return true;
       }
       return false;

@@ -246,46 +246,56 @@ void World::apply(WorldState& state, int task, const WorldStep& step) {
   apply(state, task, effects(state, task, step));
 }
 
+// The atom with its bound arguments, -1 for an unbound one; nothing for a task's own fact.
+std::optional<AtomPattern> World::pattern(const planner::Atom& atom,
+                                          const std::vector<int>& bound) const {
+  AtomPattern p;
+  p.predicate = atom.predicate;
+  for (const planner::Term& term : atom.args) {
+    int o = term.index;
+    if (term.is_variable()) o = term.index < static_cast<int>(bound.size()) ? bound[term.index] : -1;
+    if (o >= 0 && placeholder_[o]) return std::nullopt;
+    p.args.push_back(o);
+  }
+  return p;
+}
+
+void World::collect_reads(const Formula& f, const std::vector<int>& bound,
+                          std::vector<AtomPattern>& out) const {
+  if (f.kind == Formula::Kind::kAtom) {
+    if (task_.predicates[f.atom.predicate].is_derived) {
+      for (int basic : basic_of_derived_[f.atom.predicate]) {
+        AtomPattern any;
+        any.predicate = basic;
+        any.args.assign(task_.predicates[basic].parameters.size(), -1);
+        out.push_back(std::move(any));
+      }
+    } else if (auto p = pattern(f.atom, bound)) {
+      out.push_back(std::move(*p));
+    }
+  }
+  for (const Formula& child : f.children) collect_reads(child, bound, out);
+}
+
 StepAccess World::access(const WorldStep& step) const {
   const planner::Action& action = task_.actions[step.action];
   std::vector<int> bound(action.num_variables, -1);
   for (std::size_t k = 0; k < step.args.size(); ++k) bound[action.parameters[k].slot] = step.args[k];
   StepAccess out;
-  // The atom with its bound arguments, -1 for a quantified one; nothing for a task's own fact.
-  auto pattern = [&](const planner::Atom& atom) -> std::optional<AtomPattern> {
-    AtomPattern p;
-    p.predicate = atom.predicate;
-    for (const planner::Term& term : atom.args) {
-      int o = term.index;
-      if (term.is_variable()) o = term.index < static_cast<int>(bound.size()) ? bound[term.index] : -1;
-      if (o >= 0 && placeholder_[o]) return std::nullopt;
-      p.args.push_back(o);
-    }
-    return p;
-  };
-  std::function<void(const Formula&)> reads = [&](const Formula& f) {
-    if (f.kind == Formula::Kind::kAtom) {
-      if (task_.predicates[f.atom.predicate].is_derived) {
-        for (int basic : basic_of_derived_[f.atom.predicate]) {
-          AtomPattern any;
-          any.predicate = basic;
-          any.args.assign(task_.predicates[basic].parameters.size(), -1);
-          out.reads.push_back(std::move(any));
-        }
-      } else if (auto p = pattern(f.atom)) {
-        out.reads.push_back(std::move(*p));
-      }
-    }
-    for (const Formula& child : f.children) reads(child);
-  };
-  reads(action.precondition);
+  collect_reads(action.precondition, bound, out.reads);
   for (const planner::Effect& effect : action.effects) {
-    reads(effect.condition);
-    if (auto write = pattern(effect.atom)) {
+    collect_reads(effect.condition, bound, out.reads);
+    if (auto write = pattern(effect.atom, bound)) {
       write->add = !effect.negated;
       out.writes.push_back(std::move(*write));
     }
   }
+  return out;
+}
+
+StepAccess World::access(const Formula& goal) const {
+  StepAccess out;
+  collect_reads(goal, {}, out.reads);
   return out;
 }
 

@@ -18,6 +18,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -115,6 +116,10 @@ class World {
   void apply(WorldState& state, int task, const WorldStep& step);  // effects(), then apply()
 
   StepAccess access(const WorldStep& step) const;
+  // What a goal reads (no writes): the completion of a task whose goal counts on a step in
+  // flight waits for that step.
+  StepAccess access(const planner::Formula& goal) const;
+  bool is_own(const planner::GroundAtom& atom) const;  // names a placeholder
 
   // The shared facts as PDDL, sorted: "(at tray ward-a)".
   std::vector<std::string> facts(const WorldState& state) const;
@@ -126,10 +131,13 @@ class World {
 
  private:
   void index_placeholders(const std::vector<std::string>& placeholders);
-  bool is_own(const planner::GroundAtom& atom) const;  // names a placeholder
   // shared + the task's own facts, as formulas see them (derived atoms included)
   const planner::AtomSet& view(const WorldState& state, int task);
   void bind(const WorldStep& step);
+  // Reads of `f` under `bound` (slot -> object, -1 unbound) into `out`.
+  void collect_reads(const planner::Formula& f, const std::vector<int>& bound,
+                     std::vector<AtomPattern>& out) const;
+  std::optional<AtomPattern> pattern(const planner::Atom& atom, const std::vector<int>& bound) const;
 
   std::string domain_text_, domain_file_, objects_;
   planner::LiftedTask task_;

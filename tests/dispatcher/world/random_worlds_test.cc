@@ -1,0 +1,37 @@
+// The execution check on random multi-task world scenarios (bench/world/world_workload.h):
+// shared items, overlapping tasks, loads nobody can do; under every policy, 0 violations and
+// every task done or reported with its reason. bench_world runs 200 of them.
+#include <gtest/gtest.h>
+
+#include "bench/world/world_workload.h"
+
+namespace fleetplan::bench {
+namespace {
+
+const std::string kFile = std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/random-world.yaml";
+
+TEST(RandomWorldsTest, EveryRunPassesTheExecutionCheck) {
+  int replanned = 0, dependencies = 0, reported = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    const std::string text = make_world_scenario(seed, "../../domains/hospital/domain.pddl");
+    const WorldOutcome outcome = run_world_scenario(text, kFile);
+    replanned += outcome.replanned;
+    for (const WorldRun& run : outcome.runs) {
+      SCOPED_TRACE(run.policy);
+      EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
+      EXPECT_EQ(run.unexplained, 0);
+      EXPECT_EQ(run.done + run.reported, run.tasks);
+      dependencies += run.dependencies;
+      reported += run.reported;
+    }
+  }
+  // The scenarios do exercise the world: orderings across tasks, tasks that cannot be done, and
+  // goal tasks planned again because an earlier one could not be done.
+  EXPECT_GT(dependencies, 0);
+  EXPECT_GT(reported, 0);
+  EXPECT_GT(replanned, 0);
+}
+
+}  // namespace
+}  // namespace fleetplan::bench
