@@ -1,8 +1,10 @@
 // Random multi-task world scenarios (docs/world.md): deliveries in the hospital domain
 // (domains/hospital) whose tasks share items, overlap in time and depend on one another's
-// effects - an item carried to a ward by one task is fetched from there by a later one. Places
-// may lack an arm, so that some loads cannot be done: the tasks counting on them are reported,
-// and the tasks after them are planned again from the world as it really is.
+// effects - an item carried to a ward by one task is fetched from there by a later one. Wards
+// may lack an arm, so that some loads cannot be done, and a task delivering two items has one
+// arm placeholder load both (no fixed arm can where they lie apart): such tasks are reported
+// with the reason, and the goal tasks after them are planned again from the world as it really
+// is. With an arm everywhere and one item per task, every step can be done.
 //
 // The scenario is PDDL-planning YAML (docs/scenarios.md, `pddl`) that names its domain relative
 // to `scenario_dir` (the folder it is read as if it were in): the bench and the tests read it

@@ -33,5 +33,23 @@ TEST(RandomWorldsTest, EveryRunPassesTheExecutionCheck) {
   EXPECT_GT(replanned, 0);
 }
 
+// Where every step can be done (an arm in every ward, one item per task), the world predicted
+// ahead is the one each run projects at every release: no task is planned again, all are done.
+TEST(RandomWorldsTest, ThePredictionIsTheWorldWhenEveryStepIsDone) {
+  WorldWorkloadOptions options;
+  options.arm_probability = 1;
+  options.two_item_goals = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE(seed);
+    const WorldOutcome outcome = run_world_scenario(
+        make_world_scenario(seed, "../../domains/hospital/domain.pddl", options), kFile);
+    EXPECT_EQ(outcome.replanned, 0);
+    for (const WorldRun& run : outcome.runs) {
+      EXPECT_TRUE(run.violations.empty()) << run.policy;
+      EXPECT_EQ(run.done, run.tasks) << run.policy;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fleetplan::bench
