@@ -272,9 +272,21 @@ int run_run(const CommandArgs& cmd) {
   std::vector<dispatcher::WorldTask> worlds;
   if (planner.has_world()) worlds = planner.world_tasks(input.scenario);
   std::vector<dispatcher::ExecutionReport> checks;
+  std::vector<nlohmann::json> orderings;  // per run: its orderings across tasks
   for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
     const dispatcher::SimulationResult& run = runs[r];
     const dispatcher::Scenario dispatched = planner.planned_scenario(input.scenario, r);
+    orderings.push_back(nlohmann::json::array());
+    for (const dispatcher::Task& task : dispatched.tasks) {
+      for (const dispatcher::TaskDependency& d : task.after) {
+        const bool completion = d.action == dispatcher::TaskDependency::kTaskCompletion;
+        orderings.back().push_back({{"before_task", d.before_task},
+                                    {"before_action", d.before_action},
+                                    {"task", task.id},
+                                    {"action", completion ? std::string("(completion)")
+                                                          : task.graph.actions[d.action].name}});
+      }
+    }
     for (const auto& v : dispatcher::check_invariants(dispatched, run)) {
       spdlog::error("invariant violated ({}): {}", run.policy, v);
       violated = true;
@@ -301,6 +313,7 @@ int run_run(const CommandArgs& cmd) {
       report["policies"][r]["execution_check"] = {{"steps", checks[r].steps},
                                                   {"goals", checks[r].goals},
                                                   {"violations", checks[r].violations}};
+      report["policies"][r]["orderings_across_tasks"] = orderings[r];
     }
     std::cout << report.dump(2) << "\n";
   } else {

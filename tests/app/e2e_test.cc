@@ -226,6 +226,36 @@ TEST(EndToEndTest, GoalsOverGeneratedPlaceholders) {
   EXPECT_EQ(robot_of(auction, "patrol", "undock"), robot_of(auction, "patrol", "goto_waypoint-2"));
 }
 
+// The world (docs/world.md): the tray carried to ward A by tray-a is fetched from ward A by
+// tray-b, which loads it only after tray-a's unload; every policy's run passes the execution
+// check, and the text output says so.
+TEST(EndToEndTest, ALaterTaskIsPlannedFromTheWorldTheEarlierOneLeft) {
+  const std::string file = "'" + kRoot + "/problems/e2e/hospital-world.yaml'";
+  const auto report = run_json("run " + file + " --json");
+  const auto& tasks = report["planning"]["tasks"];
+  ASSERT_EQ(tasks.size(), 3u);
+  EXPECT_EQ(tasks[0]["plan"][1], "(load arm_1 tray pharmacy mobile_1)");
+  EXPECT_EQ(tasks[1]["plan"][1], "(load arm_1 tray ward-a mobile_1)");  // not the pharmacy
+  EXPECT_EQ(report["planning"]["replanned_at_release"], 0);
+  for (const auto& p : report["policies"]) {
+    SCOPED_TRACE(p["policy"].get<std::string>());
+    EXPECT_EQ(p["tasks_done"], 3);
+    EXPECT_EQ(p["execution_check"]["steps"], 12);
+    EXPECT_TRUE(p["execution_check"]["violations"].empty());
+    ASSERT_EQ(p["orderings_across_tasks"].size(), 1u);
+    EXPECT_EQ(p["orderings_across_tasks"][0]["before_task"], "tray-a");
+    EXPECT_EQ(p["orderings_across_tasks"][0]["before_action"], "unload");
+    EXPECT_EQ(p["orderings_across_tasks"][0]["action"], "load");
+    EXPECT_EQ(robot_of(p, "tray-b", "load"), "arm-ward-a");
+  }
+  const CliRun text = fleetplan("run " + file);
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("execution check (every step possible in the world it changed): "
+                          "auction 12 steps, 3 goals OK"),
+            std::string::npos)
+      << text.out;
+}
+
 TEST(EndToEndTest, ScenarioErrorsExitWithInputError) {
   const CliRun run = fleetplan("run '" + kRoot + "/problems/dispatch/no-such-file.yaml'");
   EXPECT_EQ(run.exit_code, 2);
