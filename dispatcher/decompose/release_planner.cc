@@ -54,10 +54,11 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
   }
   const bool goals = std::any_of(requests_.begin(), requests_.end(),
                                  [](const TaskPlanRequest& r) { return !r.goal.empty(); });
-  if (goals && !options.world.domain_file.empty()) {
+  if (!requests_.empty() && !options.world.domain_file.empty()) {
     const std::string domain = planner::pddl::read_file(options.world.domain_file);
     // A temporal domain has no world yet (docs/world.md): its goals plan from the initial one.
-    if (!is_temporal_domain_text(domain, options.world.domain_file)) {
+    classical_ = !is_temporal_domain_text(domain, options.world.domain_file);
+    if (goals && classical_) {
       const WorldDescription& w = options.world;
       world_ = std::make_unique<World>(domain, w.domain_file, w.objects, w.init, w.placeholders);
       chain_world_ =
@@ -234,12 +235,13 @@ Scenario ReleasePlanner::planned_scenario(const Scenario& base, int run) const {
 
 std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
   std::vector<WorldTask> out(base.tasks.size());
-  if (!world_) return out;
+  if (!has_world()) return out;
   for (int t = 0; t < static_cast<int>(base.tasks.size()); ++t) {
     const auto it = request_of_.find(base.tasks[t].id);
     if (it == request_of_.end()) continue;
     const TaskPlanRequest& request = requests_[it->second];
     if (!request.goal.empty()) {
+      if (!world_) continue;
       out[t].world = world_.get();
       auto parsed = goals_.find(it->second);
       if (parsed == goals_.end()) {

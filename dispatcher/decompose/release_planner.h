@@ -80,7 +80,9 @@ class ReleasePlanner {
   // For check_execution(): per task of `base`, its world and goal (goal tasks share the world;
   // a problem-file task has its own; other tasks none). Empty without a world.
   std::vector<WorldTask> world_tasks(const Scenario& base);
-  bool has_world() const { return world_ != nullptr; }
+  // A world to check runs in: goal tasks share one, problem-file tasks have their own
+  // (classical domains; docs/world.md).
+  bool has_world() const { return classical_; }
   int replanned() const { return replanned_; }  // goal tasks planned again at their release
   int threads() const { return pool_.threads(); }
   double waited_seconds() const { return waited_seconds_; }  // runs blocked on plans, in total
@@ -119,6 +121,7 @@ class ReleasePlanner {
   std::vector<std::map<int, Given>> runs_;  // per run: task index -> what it was given
   std::map<int, planner::Formula> goals_;   // per goal request, parsed in world_ once
   int replanned_ = 0;
+  bool classical_ = false;  // the domain has no durative actions: tasks have worlds
   TaskPlanPool pool_;  // last: destroyed (joined) first
 };
 

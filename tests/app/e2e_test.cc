@@ -256,6 +256,29 @@ TEST(EndToEndTest, ALaterTaskIsPlannedFromTheWorldTheEarlierOneLeft) {
       << text.out;
 }
 
+// Every bundled PDDL scenario of a classical domain passes the execution check under every
+// policy (problem-file tasks in worlds of their own); the temporal one has no world yet.
+TEST(EndToEndTest, EveryBundledScenarioPassesTheExecutionCheck) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(kRoot + "/problems/e2e")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const auto report = run_json("run '" + entry.path().string() + "' --json");
+    const bool temporal = entry.path().filename().string().find("temporal") != std::string::npos;
+    for (const auto& p : report["policies"]) {
+      if (temporal) {
+        EXPECT_FALSE(p.contains("execution_check"));
+        continue;
+      }
+      ASSERT_TRUE(p.contains("execution_check"));
+      EXPECT_GT(p["execution_check"]["steps"], 0);
+      EXPECT_TRUE(p["execution_check"]["violations"].empty()) << p["execution_check"].dump();
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 5 * 4);  // five classical scenarios, four policies
+}
+
 TEST(EndToEndTest, ScenarioErrorsExitWithInputError) {
   const CliRun run = fleetplan("run '" + kRoot + "/problems/dispatch/no-such-file.yaml'");
   EXPECT_EQ(run.exit_code, 2);

@@ -133,7 +133,7 @@ TEST(WorldTest, ALaterTaskIsPlannedFromTheWorldTheEarlierOneLeaves) {
 TEST(WorldTest, TheExecutionCheckCatchesAPlanMadeForAWorldThatNoLongerExists) {
   const PlanningScenario input = read_planning_scenario_file(kHospital);
   ReleasePlanner stale(input.scenario, input.requests, input.mapping, {1, input.latency});
-  ASSERT_FALSE(stale.has_world());
+  ASSERT_FALSE(stale.has_world());  // no world given: goals planned from the fixed init
   SimulationOptions options;
   options.task_source = stale.source();
   const SimulationResult run = simulate(input.scenario, options);
