@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   int tasks = 0, done = 0, reported = 0, unexplained = 0, steps = 0, goals = 0, orderings = 0;
   int replanned = 0, violations = 0, runs = 0;
-  std::vector<double> planning;
+  std::vector<double> planning, releases, replans;
   nlohmann::json out = nlohmann::json::array();
   for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
     const std::string text =
@@ -99,6 +99,8 @@ int main(int argc, char** argv) {
     replanned += outcome.replanned;
     planning.insert(planning.end(), outcome.task_planning_seconds.begin(),
                     outcome.task_planning_seconds.end());
+    releases.insert(releases.end(), outcome.release_seconds.begin(), outcome.release_seconds.end());
+    replans.insert(replans.end(), outcome.replan_seconds.begin(), outcome.replan_seconds.end());
     out.push_back({{"seed", seed}, {"replanned", outcome.replanned},
                    {"planning_seconds", outcome.planning_seconds}, {"policies", policies}});
     if (!vm.count("quiet")) {
@@ -117,12 +119,18 @@ int main(int argc, char** argv) {
       "steps replayed   {:6}  goals checked {}\n"
       "orderings        {:6}  across tasks (Task::after), over all runs\n"
       "planned again    {:6}  goal tasks, at their release (the world was not the predicted one)\n"
-      "plan instances   {:6}  median {:.2f} ms, p90 {:.2f} ms, max {:.2f} ms\n"
+      "plan instances   {:6}  median {:.2f} ms, p90 {:.2f} ms, max {:.2f} ms (planned ahead)\n"
+      "at a release     {:6}  median {:.2f} ms, p90 {:.2f} ms (prediction held: projection "
+      "compared, orderings found)\n"
+      "planned again    {:6}  median {:.2f} ms, p90 {:.2f} ms, max {:.2f} ms (projection, plan "
+      "instance, orderings)\n"
       "violations       {:6}\n",
       seeds, runs / std::max(1, seeds), runs, wall, tasks, done,
       100.0 * done / std::max(1, tasks), reported, unexplained, steps, goals, orderings, replanned,
       planning.size(), 1e3 * quantile(planning, 0.5), 1e3 * quantile(planning, 0.9),
-      1e3 * quantile(planning, 1.0), violations);
+      1e3 * quantile(planning, 1.0), releases.size(), 1e3 * quantile(releases, 0.5),
+      1e3 * quantile(releases, 0.9), replans.size(), 1e3 * quantile(replans, 0.5),
+      1e3 * quantile(replans, 0.9), 1e3 * quantile(replans, 1.0), violations);
   if (!json_file.empty()) {
     std::ofstream file(json_file);
     file << nlohmann::json{{"scenarios", out},

@@ -142,6 +142,8 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
     }
   }
   out.replanned = planner.replanned();
+  out.release_seconds = planner.release_seconds();
+  out.replan_seconds = planner.replan_seconds();
   for (const PlannedTask& planned : planner.results()) {
     out.planning_seconds += planned.planning_seconds;
     out.task_planning_seconds.push_back(planned.planning_seconds);

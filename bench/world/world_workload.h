@@ -51,6 +51,8 @@ struct WorldOutcome {
   int replanned = 0;          // goal tasks planned again at their release (all runs)
   double planning_seconds = 0;  // the plans ahead, summed over the goal tasks
   std::vector<double> task_planning_seconds;  // per task planned ahead
+  std::vector<double> release_seconds;  // ReleasePlanner::release_seconds(), every run
+  std::vector<double> replan_seconds;   // ReleasePlanner::replan_seconds(), every run
 };
 WorldOutcome run_world_scenario(const std::string& text, const std::string& file_name,
                                 int threads = 1);

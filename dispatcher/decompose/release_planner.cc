@@ -6,7 +6,6 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "dispatcher/decompose/temporal_task_planner.h"
 #include "planner/pddl/front_end.h"
 
 namespace fleetplan::dispatcher {
@@ -55,14 +54,17 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
   const bool goals = std::any_of(requests_.begin(), requests_.end(),
                                  [](const TaskPlanRequest& r) { return !r.goal.empty(); });
   if (!requests_.empty() && !options.world.domain_file.empty()) {
-    const std::string domain = planner::pddl::read_file(options.world.domain_file);
+    domain_ = options.world.domain;
+    if (!domain_) {
+      domain_ = std::make_shared<const planner::pddl::ast::Domain>(planner::pddl::parse_domain(
+          planner::pddl::read_file(options.world.domain_file), options.world.domain_file));
+    }
     // A temporal domain has no world yet (docs/world.md): its goals plan from the initial one.
-    classical_ = !is_temporal_domain_text(domain, options.world.domain_file);
+    classical_ = domain_->durative_actions.empty();
     if (goals && classical_) {
       const WorldDescription& w = options.world;
-      world_ = std::make_unique<World>(domain, w.domain_file, w.objects, w.init, w.placeholders);
-      chain_world_ =
-          std::make_unique<World>(domain, w.domain_file, w.objects, w.init, w.placeholders);
+      world_ = std::make_unique<World>(domain_, w.objects, w.init, w.placeholders);
+      chain_world_ = std::make_unique<World>(domain_, w.objects, w.init, w.placeholders);
     }
   }
   // All ahead, in release order: the pool plans the earliest first, as many at once as it has
@@ -126,7 +128,9 @@ ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgr
   const int i = request_of_.at(task.id);
   const auto t0 = std::chrono::steady_clock::now();
   PlannedTask planned = plan_of(i);
-  waited_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto planned_at = std::chrono::steady_clock::now();
+  waited_seconds_ += std::chrono::duration<double>(planned_at - t0).count();
+  bool again = false;
   std::string detail;
   if (ahead_[i].valid()) {
     // Plan from the world as it is: the prediction must be the run's projection, else plan again.
@@ -141,6 +145,7 @@ ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgr
       waited_seconds_ +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       ++replanned_;
+      again = true;
       detail = "planned again at its release: the world differs from the one predicted";
     }
   }
@@ -153,7 +158,13 @@ ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgr
   }
   out.graph = planned.graph;
   out.delay = latency_.delay(planned);
-  if (ahead_[i].valid()) out.after = dependencies(scenario_, index, out.graph, progress, run);
+  if (ahead_[i].valid()) {
+    out.after = dependencies(scenario_, index, out.graph, progress, run);
+    // From the release (the plan ahead in hand) to the graph with its orderings.
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - planned_at).count();
+    (again ? replan_seconds_ : release_seconds_).push_back(seconds);
+  }
   runs_[run][index] = Given{out.graph, out.after};
   return out;
 }
@@ -251,13 +262,11 @@ std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
       continue;
     }
     // A problem file: its own objects and :init, its own world (docs/world.md).
-    const std::string domain = planner::pddl::read_file(request.domain_file);
-    const std::string problem = request.problem_text.empty()
-                                    ? planner::pddl::read_file(request.problem_file)
-                                    : request.problem_text;
     try {
-      own_worlds_.push_back(
-          std::make_unique<World>(domain, request.domain_file, problem, request.problem_file));
+      const std::string problem = request.problem_text.empty()
+                                      ? planner::pddl::read_file(request.problem_file)
+                                      : request.problem_text;
+      own_worlds_.push_back(std::make_unique<World>(domain_, problem, request.problem_file));
     } catch (const planner::InputError&) {
       continue;  // not planned either: reported as such
     }

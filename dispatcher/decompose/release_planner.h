@@ -84,6 +84,11 @@ class ReleasePlanner {
   // (classical domains; docs/world.md).
   bool has_world() const { return classical_; }
   int replanned() const { return replanned_; }  // goal tasks planned again at their release
+  // Wall seconds at each goal task's release, from the plan ahead in hand to the graph with its
+  // orderings across tasks: when the prediction held (the projection compared, orderings
+  // found), and when the task was planned again (projection, plan instance, orderings).
+  const std::vector<double>& release_seconds() const { return release_seconds_; }
+  const std::vector<double>& replan_seconds() const { return replan_seconds_; }
   int threads() const { return pool_.threads(); }
   double waited_seconds() const { return waited_seconds_; }  // runs blocked on plans, in total
   const PlanningLatency& latency() const { return latency_; }
@@ -115,12 +120,14 @@ class ReleasePlanner {
   PlanningLatency latency_;
   double waited_seconds_ = 0;
   Scenario scenario_;                       // the tasks (ids, releases) the requests name
+  std::shared_ptr<const planner::pddl::ast::Domain> domain_;  // parsed once
   std::unique_ptr<World> world_;            // the simulation's thread
   std::unique_ptr<World> chain_world_;      // the chain's (one job at a time)
   std::vector<std::unique_ptr<World>> own_worlds_;  // problem-file tasks', for world_tasks()
   std::vector<std::map<int, Given>> runs_;  // per run: task index -> what it was given
   std::map<int, planner::Formula> goals_;   // per goal request, parsed in world_ once
   int replanned_ = 0;
+  std::vector<double> release_seconds_, replan_seconds_;
   bool classical_ = false;  // the domain has no durative actions: tasks have worlds
   TaskPlanPool pool_;  // last: destroyed (joined) first
 };

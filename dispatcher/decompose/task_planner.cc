@@ -7,6 +7,7 @@
 #include <chrono>
 #include <exception>
 #include <new>
+#include <optional>
 
 #include "dispatcher/decompose/action_graph_builder.h"
 #include "dispatcher/decompose/temporal_task_planner.h"
@@ -42,21 +43,29 @@ planner::Plan as_plan(const planner::LiftedTask& lifted, const planner::GroundTa
 void solve(const TaskPlanRequest& request, const DecomposeMapping& mapping, PlannedTask& out) {
   const planner::pddl::FrontEndOptions fe_options;
   std::vector<planner::Diagnostic> warnings;
-  const std::string domain_text = request.domain_text.empty()
-                                      ? planner::pddl::read_file(request.domain_file)
-                                      : request.domain_text;
   const std::string problem_text = request.problem_text.empty()
                                        ? planner::pddl::read_file(request.problem_file)
                                        : request.problem_text;
   const std::string problem_name = request.problem_file.empty()
                                        ? "task " + request.task_id + " (problem)"
                                        : request.problem_file;
-  if (is_temporal_domain_text(domain_text, request.domain_file)) {
-    plan_temporal_task(request, mapping, domain_text, problem_text, problem_name, out);
-    return;
+  std::optional<planner::LiftedTask> built;
+  if (request.domain) {  // parsed once for the scenario (a classical domain)
+    built = planner::pddl::build_task(
+        *request.domain, planner::pddl::parse_problem(problem_text, problem_name), fe_options,
+        &warnings);
+  } else {
+    const std::string domain_text = request.domain_text.empty()
+                                        ? planner::pddl::read_file(request.domain_file)
+                                        : request.domain_text;
+    if (is_temporal_domain_text(domain_text, request.domain_file)) {
+      plan_temporal_task(request, mapping, domain_text, problem_text, problem_name, out);
+      return;
+    }
+    built = planner::pddl::build_task(domain_text, request.domain_file, problem_text,
+                                      problem_name, fe_options, &warnings);
   }
-  const planner::LiftedTask lifted = planner::pddl::build_task(
-      domain_text, request.domain_file, problem_text, problem_name, fe_options, &warnings);
+  const planner::LiftedTask& lifted = *built;
   for (const auto& w : warnings) spdlog::warn("task {}: {}", request.task_id, w.format());
   const planner::GroundTask ground = planner::ground(lifted);
   out.facts = ground.num_facts();

@@ -272,7 +272,9 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
     domain.fail("cannot read domain '" + out.domain_file + "': " + e.message());
   }
   // Syntax errors point into the domain file itself.
-  const planner::pddl::ast::Domain ast = planner::pddl::parse_domain(text, out.domain_file);
+  out.domain = std::make_shared<const planner::pddl::ast::Domain>(
+      planner::pddl::parse_domain(text, out.domain_file));
+  const planner::pddl::ast::Domain& ast = *out.domain;
   out.domain_name = lower(ast.name.text);
   out.domain_types = TypeTree(ast);
   std::map<std::string, std::vector<std::string>> parameters;
@@ -322,6 +324,7 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
 WorldDescription PlanningScenario::world() const {
   WorldDescription out;
   out.domain_file = domain_file;
+  out.domain = domain;
   out.objects = world_objects;
   out.init = world_init;
   for (const Placeholder& p : placeholders.robots) out.placeholders.push_back(p.name);
@@ -333,6 +336,7 @@ TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
   TaskPlanRequest request;
   request.task_id = task.id;
   request.domain_file = planning.domain_file;
+  if (planning.domain && planning.domain->durative_actions.empty()) request.domain = planning.domain;
   request.planner = planning.planner;
   if (fields.problem) {
     request.problem_file = resolve(planning.scenario_file, fields.problem->text());

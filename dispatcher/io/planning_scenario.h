@@ -7,6 +7,7 @@
 // each task is decompose/'s job (task_planner.h); a task that cannot be planned is reported then.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,9 @@ struct PlanningScenario {
   std::string scenario_file;  // the file read; relative paths in it are relative to its folder
   std::string domain_file;    // resolved: absolute or relative to the current directory
   std::string domain_name;
+  // The domain, parsed once: every task's plan instance and the world build on it (read-only,
+  // shared across the planning threads).
+  std::shared_ptr<const planner::pddl::ast::Domain> domain;
   DecomposeMapping mapping;
   std::vector<std::string> domain_actions;  // schema names, lower-case
   planner::PlannerOptions planner;          // every task's search configuration and limits

@@ -29,10 +29,6 @@ std::string problem_text(const std::string& domain_name, const std::string& obje
                      domain_name, objects, init, goal);
 }
 
-std::string domain_name_of(const std::string& domain_text, const std::string& domain_file) {
-  return planner::pddl::parse_domain(domain_text, domain_file).name.text;
-}
-
 std::string number(double x) {
   std::ostringstream out;
   out.precision(17);
@@ -68,23 +64,31 @@ bool must_follow(const StepAccess& earlier, const StepAccess& later) {
          any_match(earlier.writes, later.writes, true);
 }
 
-World::World(const std::string& domain_text, const std::string& domain_file,
-             const std::string& objects, const std::string& init,
-             const std::vector<std::string>& placeholders)
-    : domain_text_(domain_text), domain_file_(domain_file), objects_(objects) {
-  const std::string text =
-      problem_text(domain_name_of(domain_text, domain_file), objects, init, "(and)");
-  task_ = planner::pddl::build_task(domain_text, domain_file, text, "the world (pddl.objects, "
-                                    "pddl.init and the placeholders)", {}, nullptr);
+World::World(std::shared_ptr<const planner::pddl::ast::Domain> domain, const std::string& objects,
+             const std::string& init, const std::vector<std::string>& placeholders)
+    : domain_(std::move(domain)), objects_(objects) {
+  const std::string text = problem_text(domain_->name.text, objects, init, "(and)");
+  task_ = planner::pddl::build_task(
+      *domain_,
+      planner::pddl::parse_problem(text, "the world (pddl.objects, pddl.init and the placeholders)"),
+      {}, nullptr);
   index_placeholders(placeholders);
 }
 
-World::World(const std::string& domain_text, const std::string& domain_file,
+World::World(std::shared_ptr<const planner::pddl::ast::Domain> domain,
              const std::string& problem, const std::string& problem_name)
-    : domain_text_(domain_text), domain_file_(domain_file) {
-  task_ = planner::pddl::build_task(domain_text, domain_file, problem, problem_name, {}, nullptr);
+    : domain_(std::move(domain)) {
+  task_ = planner::pddl::build_task(*domain_, planner::pddl::parse_problem(problem, problem_name),
+                                    {}, nullptr);
   index_placeholders({});
 }
+
+World::World(const std::string& domain_text, const std::string& domain_file,
+             const std::string& objects, const std::string& init,
+             const std::vector<std::string>& placeholders)
+    : World(std::make_shared<const planner::pddl::ast::Domain>(
+                planner::pddl::parse_domain(domain_text, domain_file)),
+            objects, init, placeholders) {}
 
 World::~World() = default;
 
@@ -172,7 +176,7 @@ WorldStep World::resolve(const std::string& text) const {
 Formula World::parse_goal(const std::string& goal) const {
   const std::string text = problem_text(task_.domain_name, objects_, "", goal);
   const planner::LiftedTask with_goal =
-      planner::pddl::build_task(domain_text_, domain_file_, text, "goal", {}, nullptr);
+      planner::pddl::build_task(*domain_, planner::pddl::parse_problem(text, "goal"), {}, nullptr);
   return with_goal.goal;  // same objects in the same order: the indices are the world's
 }
 

@@ -25,6 +25,7 @@
 
 #include "planner/errors.h"
 #include "planner/lifted_task.h"
+#include "planner/pddl/ast.h"
 #include "planner/validate/world_state.h"
 
 namespace fleetplan::planner {
@@ -71,6 +72,7 @@ bool must_follow(const StepAccess& earlier, const StepAccess& later);
 // their facts included (PlanningScenario::world_objects, world_init).
 struct WorldDescription {
   std::string domain_file;  // empty: no world
+  std::shared_ptr<const planner::pddl::ast::Domain> domain;  // parsed once; null: read the file
   std::string objects;
   std::string init;
   std::vector<std::string> placeholders;  // their names
@@ -81,11 +83,14 @@ class World {
   // The world of goal tasks: the domain with the scenario's objects and init (placeholders and
   // their facts included); `placeholders` names the placeholder objects. Throws
   // planner::InputError when the domain or the world does not parse or check.
-  World(const std::string& domain_text, const std::string& domain_file, const std::string& objects,
+  World(std::shared_ptr<const planner::pddl::ast::Domain> domain, const std::string& objects,
         const std::string& init, const std::vector<std::string>& placeholders);
   // The world of one task given as a problem file: its own objects and :init.
-  World(const std::string& domain_text, const std::string& domain_file,
+  World(std::shared_ptr<const planner::pddl::ast::Domain> domain,
         const std::string& problem_text, const std::string& problem_name);
+  // The same from the domain's text (parsed here).
+  World(const std::string& domain_text, const std::string& domain_file, const std::string& objects,
+        const std::string& init, const std::vector<std::string>& placeholders);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -139,7 +144,8 @@ class World {
                      std::vector<AtomPattern>& out) const;
   std::optional<AtomPattern> pattern(const planner::Atom& atom, const std::vector<int>& bound) const;
 
-  std::string domain_text_, domain_file_, objects_;
+  std::shared_ptr<const planner::pddl::ast::Domain> domain_;
+  std::string objects_;
   planner::LiftedTask task_;
   std::vector<char> placeholder_;  // per object
   planner::AtomSet initial_own_;   // the placeholders' initial facts
