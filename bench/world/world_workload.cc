@@ -109,6 +109,7 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
     SimulationOptions options;
     options.policy = policy;
     options.task_source = planner.source();
+    options.replan = planner.replanner();
     const auto t0 = std::chrono::steady_clock::now();
     results.push_back(simulate(input.scenario, options));
     WorldRun run;

@@ -248,6 +248,7 @@ int run_run(const CommandArgs& cmd) {
     sim_options.policy = p;
     sim_options.log_rounds = vm.count("verbose") > 0;
     sim_options.task_source = planner.source();
+    sim_options.replan = planner.replanner();
     runs.push_back(dispatcher::simulate(input.scenario, sim_options));
   }
   Planning planned;

@@ -92,7 +92,7 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
       out.planned = plan_task(request, pool_.mapping());
       if (out.planned.ok) {
         for (const Action& action : out.planned.graph.actions) {
-          world.apply(state, index, world.resolve(action.step));
+          world.apply(state, own_facts_key(index, 1), world.resolve(action.step));
         }
       }
       out.after = std::move(state);
@@ -121,6 +121,57 @@ TaskSource ReleasePlanner::source() {
     if (!request_of_.count(task.id)) return std::nullopt;
     return release(index, task, progress, run);
   };
+}
+
+TaskReplanner ReleasePlanner::replanner() {
+  const int run = static_cast<int>(runs_.size()) - 1;
+  return [this, run](int index, const Task& task, double,
+                     const RunProgress& progress) -> std::optional<ReleasedTask> {
+    const auto it = request_of_.find(task.id);
+    if (run < 0 || !world_ || it == request_of_.end() || !ahead_[it->second].valid() ||
+        !runs_[run].count(index)) {
+      return std::nullopt;
+    }
+    return replan(index, task, progress, run);
+  };
+}
+
+ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgress& progress,
+                                    int run) {
+  const int i = request_of_.at(task.id);
+  Given& given = runs_[run][index];
+  const int plan = ++given.plans;
+  const auto t0 = std::chrono::steady_clock::now();
+  const WorldState now = projection(progress, run);
+  TaskPlanRequest request = requests_[i];
+  request.problem_text =
+      make_problem_text(world_->task().domain_name, problem_name(request.task_id),
+                        world_->objects_text(), world_->init_text(now), request.goal);
+  const PlannedTask planned = pool_.submit(request).get();
+  ReleasedTask out;
+  out.planned = planned.ok;
+  if (!planned.ok) {
+    out.reason = fmt::format("{}: {}", to_string(planned.failure), planned.error);
+    return out;
+  }
+  out.graph = planned.graph;
+  for (Action& action : out.graph.actions) {
+    action.name += fmt::format("@{}", plan);
+    action.plan = plan;
+    if (!action.binding_group.empty()) action.binding_group += fmt::format("@{}", plan);
+  }
+  out.after = dependencies(scenario_, index, out.graph, progress, run);
+  // The run's graph of the task: the earlier plans' actions, then these.
+  const int offset = static_cast<int>(given.graph.actions.size());
+  for (const Action& action : out.graph.actions) given.graph.actions.push_back(action);
+  for (const auto& [a, b] : out.graph.edges) given.graph.edges.emplace_back(offset + a, offset + b);
+  for (TaskDependency d : out.after) {
+    if (d.action != TaskDependency::kTaskCompletion) d.action += offset;
+    given.after.push_back(d);
+  }
+  replan_seconds_.push_back(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return out;
 }
 
 ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgress& progress,
@@ -178,7 +229,9 @@ WorldState ReleasePlanner::projection(const RunProgress& progress, int run) {
     const int request = request_of_.at(scenario_.tasks[step.first].id);
     if (!ahead_[request].valid()) return;
     const Action& action = it->second.graph.actions.at(step.second);
-    if (!action.step.empty()) world_->apply(state, step.first, world_->resolve(action.step));
+    if (!action.step.empty()) {
+      world_->apply(state, own_facts_key(step.first, action.plan), world_->resolve(action.step));
+    }
   };
   for (const auto& step : progress.done) apply(step);
   for (const auto& step : progress.in_flight) apply(step);
@@ -200,7 +253,7 @@ std::vector<TaskDependency> ReleasePlanner::dependencies(const Scenario& scenari
   const std::map<int, Given>& given = runs_[run];
   for (const auto& [task, action_index] : progress.in_flight) {
     const auto it = given.find(task);
-    if (task == index || it == given.end()) continue;
+    if (it == given.end()) continue;  // (the task itself: its steps still running, after a failure)
     if (!ahead_[request_of_.at(scenario.tasks[task].id)].valid()) continue;  // its own world
     const Action& before = it->second.graph.actions.at(action_index);
     const StepAccess access = world_->access(world_->resolve(before.step));

@@ -69,6 +69,10 @@ class ReleasePlanner {
   // simulations of `run` are sequential), while the pool plans in the background. Each call
   // is one run (numbered from 0, for planned_scenario and world_tasks).
   TaskSource source();
+  // For SimulationOptions::replan, in the run of the last source(): a goal task whose action
+  // failed is planned again from the run's world (its graph grows by the new plan's actions,
+  // named "<name>@<plan>"); other tasks are not (nullopt: the failed action is offered again).
+  TaskReplanner replanner();
 
   // Waits for every task; in request order. A goal task planned again at its release in some
   // run keeps its plan ahead here (the run's own is in planned_scenario(base, run)).
@@ -102,9 +106,11 @@ class ReleasePlanner {
   };
   // What one run was given for a task.
   struct Given {
-    ActionGraph graph;
+    ActionGraph graph;  // every plan's actions, in the order the simulator indexed them
     std::vector<TaskDependency> after;
+    int plans = 1;
   };
+  ReleasedTask replan(int index, const Task& task, const RunProgress& progress, int run);
   ReleasedTask release(int index, const Task& task, const RunProgress& progress, int run);
   const PlannedTask& plan_of(int request) const;
   // The world of the run when task `index` is released: the done steps, then those in flight.

@@ -29,7 +29,7 @@ FleetEventKind read_kind(const YamlField& field) {
   if (kind == "recover") return FleetEventKind::kRecover;
   if (kind == "join") return FleetEventKind::kJoin;
   if (kind == "leave") return FleetEventKind::kLeave;
-  field.fail("kind must be fail, recover, join or leave, got '" + kind + "'");
+  field.fail("kind must be fail, recover, join, leave or action_failed, got '" + kind + "'");
 }
 
 const char* standing_text(Standing standing) {
@@ -47,13 +47,23 @@ const char* standing_text(Standing standing) {
 }  // namespace
 
 std::vector<FleetEvent> read_fleet_events(const YamlField& field, const std::vector<Robot>& robots,
-                                          double start_clock) {
+                                          double start_clock, std::vector<ActionFailure>* failures) {
   std::set<std::string> names;
   for (const Robot& robot : robots) names.insert(robot.name);
   std::vector<FleetEvent> events;
   std::vector<YamlField> fields;  // per event, for messages
   for (const YamlField& item : field.items()) {
     if (!item.is_map()) item.fail("expected {time, robot, kind[, reason]}");
+    if (failures != nullptr && item.find("kind") && item.require("kind").text() == "action_failed") {
+      item.expect_keys({"time", "task", "action", "kind", "reason"});
+      ActionFailure failure;
+      failure.time = read_time(item.require("time"), start_clock);
+      failure.task = item.require("task").text();
+      failure.action = item.require("action").text();
+      if (auto reason = item.find("reason")) failure.reason = reason->text();
+      failures->push_back(std::move(failure));
+      continue;
+    }
     item.expect_keys({"time", "robot", "kind", "reason"});
     FleetEvent event;
     event.time = read_time(item.require("time"), start_clock);
@@ -109,6 +119,10 @@ std::vector<FleetEvent> read_fleet_events(const YamlField& field, const std::vec
   }
   std::vector<FleetEvent> sorted;
   for (int i : order) sorted.push_back(events[i]);
+  if (failures != nullptr) {
+    std::stable_sort(failures->begin(), failures->end(),
+                     [](const ActionFailure& a, const ActionFailure& b) { return a.time < b.time; });
+  }
   return sorted;
 }
 

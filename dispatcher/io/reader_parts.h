@@ -43,9 +43,12 @@ Task read_task(const YamlField& field, const PlaceBook& places, double start_clo
                PddlTaskFields* pddl = nullptr);
 
 // event_reader.cc: the `events` section (robot faults, joins, leaves), checked against the
-// robots' names and replayed per robot; returned sorted by time (ties in file order).
+// robots' names and replayed per robot; returned sorted by time (ties in file order). Action
+// failures (kind action_failed, with task and action) go to *failures, sorted by time; their
+// task and action are checked once the tasks are read (check_action_failures).
 std::vector<FleetEvent> read_fleet_events(const YamlField& field, const std::vector<Robot>& robots,
-                                          double start_clock);
+                                          double start_clock,
+                                          std::vector<ActionFailure>* failures = nullptr);
 
 struct PlanningScenario;
 

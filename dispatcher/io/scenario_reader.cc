@@ -180,7 +180,7 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
   if (root.is_null())
     throw ScenarioError(root.source().locate(YAML::Mark()), "the scenario is empty");
   root.expect_keys({"name", "description", "seed", "start", "time_limit", "auction", "map",
-                    "locations", "robots", "tasks", "pddl", "events"});
+                    "locations", "robots", "tasks", "pddl", "events", "failures"});
   const auto pddl_section = root.find("pddl");
   if (pddl_section && planning == nullptr) {
     pddl_section->fail(
@@ -237,7 +237,15 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
   }
   if (scenario.robots.empty()) robots.fail("a scenario needs at least one robot");
   if (auto events = root.find("events")) {
-    scenario.events = read_fleet_events(*events, scenario.robots, start_clock);
+    scenario.events =
+        read_fleet_events(*events, scenario.robots, start_clock, &scenario.action_failures);
+  }
+  if (auto failures = root.find("failures")) {
+    for (const auto& [capability, value] : failures->entries()) {
+      const double p = value.number();
+      if (!(p >= 0 && p < 1)) value.fail(fmt::format("a failure probability is in [0, 1), got {}", p));
+      scenario.failure_probability[capability] = p;
+    }
   }
 
   if (pddl_section)
@@ -256,6 +264,23 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
     scenario.tasks.push_back(std::move(task));
   }
   if (scenario.tasks.empty()) tasks.fail("a scenario needs at least one task");
+  // Action failures name a task, and (for a task given as actions) one of its actions.
+  if (auto events = root.find("events")) {
+    for (const YamlField& item : events->items()) {
+      if (!item.find("kind") || item.require("kind").text() != "action_failed") continue;
+      const YamlField task_field = item.require("task");
+      const auto task = std::find_if(scenario.tasks.begin(), scenario.tasks.end(),
+                                     [&](const Task& t) { return t.id == task_field.text(); });
+      if (task == scenario.tasks.end()) task_field.fail("unknown task '" + task_field.text() + "'");
+      if (pddl_tasks.count(task->id)) continue;  // its actions are known once it is planned
+      const YamlField action = item.require("action");
+      const auto& actions = task->graph.actions;
+      if (std::none_of(actions.begin(), actions.end(),
+                       [&](const Action& a) { return a.name == action.text(); })) {
+        action.fail(fmt::format("task {} has no action '{}'", task->id, action.text()));
+      }
+    }
+  }
   std::stable_sort(scenario.tasks.begin(), scenario.tasks.end(),
                    [](const Task& a, const Task& b) { return a.release < b.release; });
   if (planning != nullptr) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,16 @@ struct FleetEvent {
   std::string reason;  // free text for reports; may be empty
 };
 
+// An action fails (the scenario's `events` with kind action_failed, docs/world.md): if the
+// task's action of that name is executing at `time`, it stops there and its effects do not
+// happen; its task is planned again from the world (a goal task) or the action is offered again.
+struct ActionFailure {
+  double time = 0;
+  std::string task;    // a task id
+  std::string action;  // an action name of its graph
+  std::string reason;  // free text; may be empty
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -39,6 +50,10 @@ struct Scenario {
   std::vector<Robot> robots;
   std::vector<Task> tasks;         // sorted by release time by the reader
   std::vector<FleetEvent> events;  // robot faults, joins and leaves, sorted by time by the reader
+  std::vector<ActionFailure> action_failures;  // sorted by time by the reader
+  // Per capability: the probability that an execution of an action needing it fails (at its
+  // end; drawn with `seed`). Empty: nothing fails by chance.
+  std::map<std::string, double> failure_probability;
   AuctionSettings auction;
   std::uint64_t seed = 1;   // for anything random in a run (ties are broken deterministically)
   double time_limit = 1e9;  // simulated minutes after which the run stops (reported)

@@ -36,6 +36,9 @@ struct Action {
   // The plan step it executes, as the plan prints it ("(pick arm_1 tray pharmacy)"); empty for
   // an action given by hand. The world (dispatcher/world) applies its effects when it finishes.
   std::string step;
+  // Which plan of its task it comes from: 1, then 2, 3, ... for the plans made again after a
+  // failure (docs/world.md); each plan's placeholder robots are its own.
+  int plan = 1;
 };
 
 // An ordering between two actions' start or end points that a finish-start edge cannot express,

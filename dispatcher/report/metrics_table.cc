@@ -73,6 +73,22 @@ std::string metrics_section(const std::vector<SimulationResult>& results) {
     table.add_row(std::move(faults));
     table.add_row(std::move(lost));
   }
+  // Action failures and plans made again (docs/world.md): shown only for runs that had some.
+  if (std::any_of(results.begin(), results.end(),
+                  [](const auto& r) { return r.metrics.action_failures > 0; })) {
+    std::vector<std::string> failures{"action failures"}, replans{"tasks planned again"},
+        recovered{"tasks recovered"}, seconds{"replanning (s)"};
+    for (const auto& r : results) {
+      failures.push_back(std::to_string(r.metrics.action_failures));
+      replans.push_back(std::to_string(r.metrics.replans));
+      recovered.push_back(std::to_string(r.metrics.tasks_recovered));
+      seconds.push_back(fmt::format("{:.4f}", r.metrics.replanning_seconds));
+    }
+    table.add_row(std::move(failures));
+    table.add_row(std::move(replans));
+    table.add_row(std::move(recovered));
+    table.add_row(std::move(seconds));
+  }
   // The paper's comparison: each policy's total waiting time against greedy's.
   if (const SimulationResult* greedy = find_policy(results, "greedy");
       greedy && results.size() > 1) {

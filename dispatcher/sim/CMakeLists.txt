@@ -14,6 +14,7 @@ add_library(fleetplan_sim
   invariants.cc
   separation.cc
   temporal_demands.cc
+  replans.cc
 )
 target_link_libraries(fleetplan_sim PUBLIC fleetplan_policies fleetplan_model PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_sim)

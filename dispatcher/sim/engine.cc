@@ -36,19 +36,27 @@ Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool 
     push(scenario_.tasks[t].release, QueuedKind::kRelease, t, 0);
   }
   schedule_fleet_events();
+  schedule_action_failures();
   result_.policy = policy_->name();
   result_.scenario = scenario_.name;
 }
 
 void Engine::index_task(int t) {
   tasks_.resize(std::max<std::size_t>(tasks_.size(), t + 1));
-  const ActionGraph& graph = scenario_.tasks[t].graph;
+  index_actions(t, scenario_.tasks[t].graph);
+  tasks_[t].left = static_cast<int>(scenario_.tasks[t].graph.actions.size());
+  index_temporal_demands(t);  // separations and present robots (temporal_demands.cc)
+}
+
+// The graph's actions join task t after those it has (a plan made again appends its own).
+int Engine::index_actions(int t, const ActionGraph& graph) {
   const std::vector<int> order = graph.topological_order();  // throws on a cycle
   const int base = static_cast<int>(actions_.size());
+  const int first_index = static_cast<int>(tasks_[t].actions.size());
   for (int a = 0; a < static_cast<int>(graph.actions.size()); ++a) {
     ActionState state;
     state.task = t;
-    state.index = a;
+    state.index = first_index + a;
     state.action = &graph.actions[a];
     state.remaining = graph.actions[a].duration;
     actions_.push_back(std::move(state));
@@ -98,8 +106,7 @@ void Engine::index_task(int t) {
       }
     }
   }
-  tasks_[t].left = static_cast<int>(graph.actions.size());
-  index_temporal_demands(t);  // separations and present robots (temporal_demands.cc)
+  return base;
 }
 
 void Engine::push(double time, QueuedKind kind, int index, std::uint64_t token) {
@@ -167,6 +174,10 @@ bool Engine::process_batch() {
         trigger = true;
         break;
       case QueuedKind::kWake:
+        trigger = true;
+        break;
+      case QueuedKind::kActionFailure:
+        apply_action_failure(event.index);
         trigger = true;
         break;
       case QueuedKind::kFinish:
@@ -238,7 +249,10 @@ RunProgress Engine::progress() const {
     std::vector<int> ids;
     for (int id : tasks_[t].actions) {
       const ActionStatus status = actions_[id].status;
-      if (status != ActionStatus::kDone && status != ActionStatus::kImpossible) ids.push_back(id);
+      if (status != ActionStatus::kDone && status != ActionStatus::kImpossible &&
+          status != ActionStatus::kReplaced) {
+        ids.push_back(id);
+      }
     }
     std::sort(ids.begin(), ids.end(),
               [&](int a, int b) { return actions_[a].topo_rank < actions_[b].topo_rank; });
@@ -247,19 +261,25 @@ RunProgress Engine::progress() const {
   return out;
 }
 
-void Engine::link_dependencies(int t) {
+void Engine::link_dependencies(int t) { link_new_dependencies(t, scenario_.tasks[t].after, 0); }
+
+// `after` indexes the graph whose first action is the task's `first_index`-th (0: its graph; a
+// plan made again: after the actions it had). An ordering may name an action of the task
+// itself only after a plan made again (an action of its first plan still running).
+void Engine::link_new_dependencies(int t, const std::vector<TaskDependency>& after,
+                                   int first_index) {
   const Task& task = scenario_.tasks[t];
-  for (const TaskDependency& d : task.after) {
+  const int count = static_cast<int>(tasks_[t].actions.size()) - first_index;
+  for (const TaskDependency& d : after) {
     int before = -1;
     for (int u = 0; u < static_cast<int>(scenario_.tasks.size()) && before < 0; ++u) {
-      if (u == t || scenario_.tasks[u].id != d.before_task) continue;
+      if (scenario_.tasks[u].id != d.before_task || u >= static_cast<int>(tasks_.size())) continue;
       for (int id : tasks_[u].actions) {
         if (actions_[id].action->name == d.before_action) before = id;
       }
     }
     const bool on_completion = d.action == TaskDependency::kTaskCompletion;
-    if (before < 0 ||
-        (!on_completion && (d.action < 0 || d.action >= static_cast<int>(tasks_[t].actions.size())))) {
+    if (before < 0 || (!on_completion && (d.action < 0 || d.action >= count))) {
       throw std::invalid_argument(fmt::format("task {}: an ordering on {}/{}, which is not an "
                                               "action of a task indexed before it",
                                               task.id, d.before_task, d.before_action));
@@ -272,10 +292,10 @@ void Engine::link_dependencies(int t) {
       ++tasks_[t].left;  // done when its own actions and these are
       continue;
     }
-    const int after = tasks_[t].actions[d.action];
-    first.successors.push_back(after);
-    actions_[after].predecessors.push_back(before);
-    ++actions_[after].preds_left;
+    const int later = tasks_[t].actions[first_index + d.action];
+    first.successors.push_back(later);
+    actions_[later].predecessors.push_back(before);
+    ++actions_[later].preds_left;
   }
 }
 

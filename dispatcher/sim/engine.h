@@ -18,9 +18,11 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <queue>
+#include <random>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -33,7 +35,8 @@
 
 namespace fleetplan::dispatcher::sim_detail {
 
-enum class ActionStatus { kPending, kOpen, kHeld, kDone, kImpossible };
+// kReplaced: not started when its task was planned again (replans.cc); it never will be.
+enum class ActionStatus { kPending, kOpen, kHeld, kDone, kImpossible, kReplaced };
 
 // ActionState points into the tasks' action vectors; live mode appends tasks, and a moved Task
 // keeps its vectors' buffers only if moving it cannot throw (then std::vector moves, not copies).
@@ -68,6 +71,7 @@ struct ActionState {
   std::vector<int> exec_segments;
   // Tasks whose completion waits for this action (Task::after, TaskDependency::kTaskCompletion).
   std::vector<int> completion_waiters;
+  bool fails = false;  // this execution fails at its end (Scenario::failure_probability)
   // Timed orderings (ActionGraph::timed_orderings, temporal plans): this action may start only
   // when start_waits is 0, and may end only when end_waits is 0 - at the end of its duration
   // it holds (a wait segment, still executing) until then. on_start / on_end: the orderings
@@ -124,6 +128,7 @@ struct TaskRun {
   bool temporal = false;     // its graph asks something of the allocation (separation.h)
   std::string reason;        // why it has no actions: "not planned: ..."
   std::vector<int> awaits;   // steps of other tasks its completion waits for (Task::after)
+  int plans = 1;             // its plans so far (replans.cc)
 };
 
 // Per-round memo of estimates.cc: an action's expected finish, and the longest chain of
@@ -152,7 +157,8 @@ enum class QueuedKind {
   kRelease = 2,
   kOffer = 3,
   kRobotEvent = 4,
-  kWake = 5
+  kWake = 5,
+  kActionFailure = 6,  // Scenario::action_failures[index]
 };
 
 struct QueuedEvent {
@@ -202,6 +208,7 @@ class Engine {
   // engine.cc
   void push(double time, QueuedKind kind, int index, std::uint64_t token);
   void index_task(int task);
+  int index_actions(int task, const ActionGraph& graph);  // returns the first global id
   bool process_batch();  // the events at the queue's next time; false past the time limit
   void settle(bool trigger);
   void release(int task);
@@ -212,6 +219,16 @@ class Engine {
   // Task::after: the task's actions wait for actions of earlier tasks (global ids linked).
   void link_dependencies(int task);
   void step_done_for(int task);  // execution.cc
+  void complete_task(int task);
+  // replans.cc: action failures, and planning a task again from the world.
+  void schedule_action_failures();
+  void apply_action_failure(int index);
+  bool draw_failure(int action);  // Scenario::failure_probability, at a start
+  void fail_action(int robot, const std::string& reason);
+  void replan_task(int task, const std::string& why);
+  void retire(int action, const std::string& reason);
+  void install_plan(int task, std::optional<ReleasedTask> given, const std::string& why);
+  void link_new_dependencies(int task, const std::vector<TaskDependency>& after, int first_index);
   void arrive(int robot);
   void finish(int robot);
   void advance(int robot);
@@ -299,6 +316,9 @@ class Engine {
   double epsilon_ = 0;
   double now_ = 0;
   std::vector<std::pair<int, int>> done_steps_;  // (task, action) in the order they finished
+  std::deque<ActionGraph> replanned_graphs_;     // the graphs of plans made again (stable)
+  std::mt19937_64 failure_rng_;                  // Scenario::failure_probability draws
+  std::optional<ReleasedTask> probe_;            // replan_task: the failed task's new plan
   std::uint64_t seq_ = 0;
   std::priority_queue<QueuedEvent, std::vector<QueuedEvent>, std::greater<>> queue_;
   std::vector<ActionState> actions_;

@@ -168,7 +168,8 @@ double Engine::tail_after(int rep) {
 double Engine::expected_completion(int t) {
   double completion = now_;
   for (int a : tasks_[t].actions) {
-    if (actions_[a].status == ActionStatus::kImpossible) continue;
+    const ActionStatus status = actions_[a].status;
+    if (status == ActionStatus::kImpossible || status == ActionStatus::kReplaced) continue;
     completion = std::max(completion, expected_finish(a));
   }
   return completion;

@@ -123,6 +123,7 @@ void Engine::start(int r, int action) {
   } else {
     state.started = true;
     state.first_start = now_;
+    state.fails = draw_failure(action);  // Scenario::failure_probability: fails at its end
     TaskRun& task = tasks_[state.task];
     if (task.first_start < 0) task.first_start = now_;
     emit(EventKind::kStarted, r, action);
@@ -151,6 +152,12 @@ void Engine::finish(int r) {
   RobotRun& robot = robots_[r];
   const int id = robot.target;
   ActionState& state = actions_[id];
+  if (state.fails) {
+    const std::string& capability = state.action->capability;
+    fail_action(r, fmt::format("failed by chance (failures: {}: {})", capability,
+                               scenario_.failure_probability.at(capability)));
+    return;
+  }
   if (state.end_waits > 0) {
     // A timed ordering keeps it running (e.g. a hold while another robot loads): the robot
     // stays at its place, executing, shown as a wait segment, until the last wait is reached.
@@ -237,8 +244,12 @@ void Engine::close_segment(int r) {
 
 // One of the steps task t waits for is done (its own action, or one its completion awaits).
 void Engine::step_done_for(int t) {
+  if (--tasks_[t].left != 0 || !tasks_[t].released) return;  // before its release: offer()
+  complete_task(t);
+}
+
+void Engine::complete_task(int t) {
   TaskRun& task = tasks_[t];
-  if (--task.left != 0 || !task.released) return;  // before its release: offer() sees it
   task.done = true;
   task.completion = now_;
   emit_task(EventKind::kTaskCompleted, t);

@@ -91,7 +91,7 @@ void Engine::report_failed(int r, const std::string& reason) {
     throw std::invalid_argument(
         fmt::format("robot {} has no current action", scenario_.robots[r].name));
   }
-  give_back(r, {actions_[robot.target].group_rep}, reason);
+  fail_action(r, reason);
   settle(true);
 }
 

@@ -2,6 +2,7 @@
 // report can recompute them from a saved result.
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <map>
 
 #include "dispatcher/sim/simulator.h"
@@ -43,7 +44,7 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
       metrics.makespan = std::max(metrics.makespan, action.end);
       auto it = index.find(action.robot);
       if (it != index.end()) ++metrics.robots[it->second].actions_done;
-    } else {
+    } else if (!action.replaced) {
       ++metrics.actions_not_done;
     }
   }
@@ -53,8 +54,17 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
     metrics.robots[it->second].down +=
         std::max(0.0, std::min(segment.end, metrics.makespan) - segment.start);
   }
-  for (const Event& event : result.events)
+  std::set<std::string> failed_tasks;
+  for (const Event& event : result.events) {
     metrics.robot_faults += event.kind == EventKind::kRobotFailed;
+    metrics.action_failures += event.kind == EventKind::kActionFailed;
+    metrics.replans += event.kind == EventKind::kTaskReplanned;
+    if (event.kind == EventKind::kActionFailed) failed_tasks.insert(event.task);
+  }
+  metrics.replanning_seconds = result.replanning_seconds;
+  for (const TaskOutcome& task : result.tasks) {
+    metrics.tasks_recovered += task.done && failed_tasks.count(task.id) > 0;
+  }
   for (RobotMetrics& robot : metrics.robots) {
     robot.idle =
         std::max(0.0, metrics.makespan - robot.wait - robot.travel - robot.busy - robot.down);

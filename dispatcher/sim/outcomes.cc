@@ -16,11 +16,14 @@ void Engine::finalize(bool stopped) {
   for (int id = 0; id < static_cast<int>(actions_.size()); ++id) {
     ActionState& state = actions_[id];
     // Execution of an action given back (a fault) and not finished since: lost work.
-    if (state.status == ActionStatus::kOpen || state.status == ActionStatus::kImpossible) {
+    if (state.status == ActionStatus::kOpen || state.status == ActionStatus::kImpossible ||
+        state.status == ActionStatus::kReplaced) {
       for (int k : state.exec_segments) result_.segments[k].kind = SegmentKind::kAborted;
       state.exec_segments.clear();
     }
-    if (state.status == ActionStatus::kDone || state.status == ActionStatus::kImpossible) continue;
+    if (state.status == ActionStatus::kDone || state.status == ActionStatus::kImpossible ||
+        state.status == ActionStatus::kReplaced)
+      continue;
     const std::string holder =
         state.robot >= 0 ? fmt::format(" (held by {})", scenario_.robots[state.robot].name) : "";
     if (state.status == ActionStatus::kPending) {
@@ -86,6 +89,7 @@ void Engine::finalize(bool stopped) {
     outcome.start = state.first_start;
     outcome.end = state.end;
     outcome.reason = state.reason;
+    outcome.replaced = state.status == ActionStatus::kReplaced;
     result.actions.push_back(std::move(outcome));
   }
   result.tasks.clear();

@@ -38,6 +38,10 @@ const char* to_string(EventKind kind) {
       return "robot_joined";
     case EventKind::kRobotLeft:
       return "robot_left";
+    case EventKind::kActionFailed:
+      return "action_failed";
+    case EventKind::kTaskReplanned:
+      return "task_replanned";
   }
   return "?";
 }

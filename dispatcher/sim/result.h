@@ -27,6 +27,8 @@ enum class EventKind {
   kRobotRecovered,      // a failed robot is back in service where it stopped
   kRobotJoined,         // a robot entered the fleet (scenario `join`, live robot_joined)
   kRobotLeft,           // a robot left the fleet (scenario `leave`, live robot_left)
+  kActionFailed,        // an executing action failed (detail: why); its effects did not happen
+  kTaskReplanned,       // a task's remaining goal planned again (detail: why, the new steps)
 };
 const char* to_string(EventKind kind);
 
@@ -63,6 +65,7 @@ struct ActionOutcome {
   double start = -1;  // first execution start
   double end = -1;    // completion
   std::string reason;  // why not done (e.g. "no robot has capability weld")
+  bool replaced = false;  // never started: its task was planned again (reason says why)
 };
 
 struct TaskOutcome {
@@ -103,9 +106,13 @@ struct Metrics {
   double busy_cv = 0;  // coefficient of variation of per-robot busy time (load balance)
   int tasks_done = 0;
   int tasks_total = 0;
-  int actions_not_done = 0;  // each reported with a reason in ActionOutcome
+  int actions_not_done = 0;  // each reported with a reason in ActionOutcome (replaced ones not)
   int robot_faults = 0;      // robots that failed (scenario `fail` events, live reports)
   double lost_work = 0;      // minutes of execution thrown away by faults (kAborted segments)
+  int action_failures = 0;   // executions that failed (kActionFailed)
+  int replans = 0;           // tasks planned again after a failure (kTaskReplanned)
+  double replanning_seconds = 0;  // wall time of those plans
+  int tasks_recovered = 0;   // tasks done although one of their actions failed
 };
 
 struct RoundStatistics {
@@ -125,6 +132,7 @@ struct SimulationResult {
   std::vector<ActionOutcome> actions;
   std::vector<TaskOutcome> tasks;
   std::vector<RoundStatistics> rounds;
+  double replanning_seconds = 0;  // wall time spent planning tasks again (Metrics has it too)
   Metrics metrics;
 };
 

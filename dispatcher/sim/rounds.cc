@@ -134,7 +134,9 @@ void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work)
     auto [id, reason] = std::move(work.back());
     work.pop_back();
     ActionState& state = actions_[id];
-    if (state.status == ActionStatus::kImpossible || state.status == ActionStatus::kDone) continue;
+    if (state.status == ActionStatus::kImpossible || state.status == ActionStatus::kDone ||
+        state.status == ActionStatus::kReplaced)
+      continue;
     if (state.status == ActionStatus::kHeld && !drop_held(id, reason)) continue;
     state.status = ActionStatus::kImpossible;
     state.reason = reason;

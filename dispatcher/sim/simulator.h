@@ -84,11 +84,21 @@ using TaskSource = std::function<std::optional<ReleasedTask>(int index, const Ta
                                                              double now,
                                                              const RunProgress& progress)>;
 
+// Planning again after a failure (docs/world.md): called when an action of task `index` fails,
+// or when a step its plan counted on was planned away, with the run's progress (the task's
+// steps not started left out: they are to be replaced). nullopt: the task is not planned again
+// (the failed action is offered again, to be started afresh); planned == false: the task can
+// no longer be achieved (`reason`). The graph's action names must not repeat the task's earlier
+// ones; `after` indexes the new graph.
+using TaskReplanner = std::function<std::optional<ReleasedTask>(
+    int index, const Task& task, double now, const RunProgress& progress)>;
+
 struct SimulationOptions {
   std::string policy = "auction";  // see policy_names()
   TimedValueOptions auction;       // the parts and weights of `auction`'s values
   bool log_rounds = false;         // spdlog::debug a line per allocation round
   TaskSource task_source;          // empty: every task has its graph from the start
+  TaskReplanner replan;            // empty: a failed action is offered again
 };
 
 // Runs the scenario under the policy; deterministic for a scenario (and its seed).

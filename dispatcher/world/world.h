@@ -50,7 +50,8 @@ struct WorldStep {
 
 struct WorldState {
   planner::AtomSet shared;
-  std::map<int, planner::AtomSet> own;  // per task (index): its placeholder facts, once changed
+  // Per plan (own_facts_key): its placeholder facts, once changed.
+  std::map<int, planner::AtomSet> own;
 };
 
 // What a step may read and write, as atoms with -1 for "any object" (a quantified variable),
@@ -67,6 +68,10 @@ struct StepAccess {
 // Whether `later` must stay after `earlier` when `earlier` comes first: `later` reads what
 // `earlier` writes, writes what it reads, or writes the opposite of what it writes.
 bool must_follow(const StepAccess& earlier, const StepAccess& later);
+
+// The key of a plan's own placeholder facts in WorldState::own: a task's plans made again after
+// a failure have placeholders of their own (Action::plan).
+inline int own_facts_key(int task, int plan) { return task * 1024 + plan; }
 
 // What a world is made of: the domain and the scenario's objects and init, placeholders and
 // their facts included (PlanningScenario::world_objects, world_init).

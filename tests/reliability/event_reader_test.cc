@@ -61,8 +61,8 @@ TEST(EventReader, RefusesBadEventsWithTheirPosition) {
             "                       ^");
   EXPECT_NE(
       error_of("events:\n  - {time: 1, robot: turtlebot1, kind: explode}\n")
-          .find("faults.yaml:8:40: error: events[0].kind: kind must be fail, recover, join or "
-                "leave, got 'explode'"),
+          .find("faults.yaml:8:40: error: events[0].kind: kind must be fail, recover, join, leave "
+                "or action_failed, got 'explode'"),
       std::string::npos);
   EXPECT_NE(error_of("events:\n  - {robot: turtlebot1, kind: fail}\n")
                 .find("faults.yaml:8:5: error: events[0]: missing field 'time'"),
