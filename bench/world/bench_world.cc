@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
       "two-item-goals", po::value(&workload.two_item_goals)->default_value(workload.two_item_goals),
       "share of tasks delivering two items (one arm placeholder loads both: where the items lie "
       "apart, no fixed arm can, and the task is reported)")(
+      "failure-probability",
+      po::value(&workload.failure_probability)->default_value(workload.failure_probability),
+      "that an execution fails (pick and move): its goal task is planned again")(
       "quiet", "no line per scenario");
   po::variables_map vm;
   if (const int code = parse_command_line(argc, argv, options, "bench_world", vm); code >= 0) {
@@ -66,7 +69,8 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   int tasks = 0, done = 0, reported = 0, unexplained = 0, steps = 0, goals = 0, orderings = 0;
   int replanned = 0, violations = 0, runs = 0;
-  std::vector<double> planning, releases, replans;
+  std::vector<double> planning, releases, replans, after_failures;
+  int failures = 0, failure_replans = 0, recovered = 0;
   nlohmann::json out = nlohmann::json::array();
   for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
     const std::string text =
@@ -101,6 +105,13 @@ int main(int argc, char** argv) {
                     outcome.task_planning_seconds.end());
     releases.insert(releases.end(), outcome.release_seconds.begin(), outcome.release_seconds.end());
     replans.insert(replans.end(), outcome.replan_seconds.begin(), outcome.replan_seconds.end());
+    after_failures.insert(after_failures.end(), outcome.failure_replan_seconds.begin(),
+                          outcome.failure_replan_seconds.end());
+    for (const WorldRun& run : outcome.runs) {
+      failures += run.failures;
+      failure_replans += run.replans;
+      recovered += run.recovered;
+    }
     out.push_back({{"seed", seed}, {"replanned", outcome.replanned},
                    {"planning_seconds", outcome.planning_seconds}, {"policies", policies}});
     if (!vm.count("quiet")) {
@@ -124,13 +135,19 @@ int main(int argc, char** argv) {
       "compared, orderings found)\n"
       "planned again    {:6}  median {:.2f} ms, p90 {:.2f} ms, max {:.2f} ms (projection, plan "
       "instance, orderings)\n"
+      "failures         {:6}  actions failed; {} tasks planned again after them, {} tasks "
+      "recovered\n"
+      "after a failure  {:6}  median {:.2f} ms, p90 {:.2f} ms, max {:.2f} ms (the failed step to "
+      "the new graph)\n"
       "violations       {:6}\n",
       seeds, runs / std::max(1, seeds), runs, wall, tasks, done,
       100.0 * done / std::max(1, tasks), reported, unexplained, steps, goals, orderings, replanned,
       planning.size(), 1e3 * quantile(planning, 0.5), 1e3 * quantile(planning, 0.9),
       1e3 * quantile(planning, 1.0), releases.size(), 1e3 * quantile(releases, 0.5),
       1e3 * quantile(releases, 0.9), replans.size(), 1e3 * quantile(replans, 0.5),
-      1e3 * quantile(replans, 0.9), 1e3 * quantile(replans, 1.0), violations);
+      1e3 * quantile(replans, 0.9), 1e3 * quantile(replans, 1.0), failures, failure_replans,
+      recovered, after_failures.size(), 1e3 * quantile(after_failures, 0.5),
+      1e3 * quantile(after_failures, 0.9), 1e3 * quantile(after_failures, 1.0), violations);
   if (!json_file.empty()) {
     std::ofstream file(json_file);
     file << nlohmann::json{{"scenarios", out},

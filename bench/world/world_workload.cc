@@ -53,6 +53,9 @@ std::string make_world_scenario(std::uint64_t seed, const std::string& domain_pa
   text += fmt::format("  objects: \"{}\"\n  init: \"{}\"\n", objects, init);
   text += "  placeholder_init:\n    mobile: \"(robot-at {name} parked)\"\n";
 
+  if (o.failure_probability > 0) {
+    text += fmt::format("failures: {{pick: {0}, move: {0}}}\n", o.failure_probability);
+  }
   text += "locations:\n";
   std::vector<std::pair<double, double>> at;
   for (const std::string& p : places) {
@@ -126,6 +129,9 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
     const ExecutionReport check = check_execution(dispatched, worlds, result);
     run.violations.insert(run.violations.end(), check.violations.begin(), check.violations.end());
     run.steps = check.steps;
+    run.failures = result.metrics.action_failures;
+    run.replans = result.metrics.replans;
+    run.recovered = result.metrics.tasks_recovered;
     run.goals = check.goals;
     for (const Task& task : dispatched.tasks) run.dependencies += static_cast<int>(task.after.size());
     run.tasks = static_cast<int>(result.tasks.size());
@@ -145,6 +151,7 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
   out.replanned = planner.replanned();
   out.release_seconds = planner.release_seconds();
   out.replan_seconds = planner.replan_seconds();
+  out.failure_replan_seconds = planner.failure_replan_seconds();
   for (const PlannedTask& planned : planner.results()) {
     out.planning_seconds += planned.planning_seconds;
     out.task_planning_seconds.push_back(planned.planning_seconds);

@@ -4,7 +4,9 @@
 // may lack an arm, so that some loads cannot be done, and a task delivering two items has one
 // arm placeholder load both (no fixed arm can where they lie apart): such tasks are reported
 // with the reason, and the goal tasks after them are planned again from the world as it really
-// is. With an arm everywhere and one item per task, every step can be done.
+// is. With an arm everywhere and one item per task, every step can be done. With a failure
+// probability, executions fail at random (drawn with the scenario's seed) and the goal tasks
+// are planned again from the world.
 //
 // The scenario is PDDL-planning YAML (docs/scenarios.md, `pddl`) that names its domain relative
 // to `scenario_dir` (the folder it is read as if it were in): the bench and the tests read it
@@ -26,6 +28,7 @@ struct WorldWorkloadOptions {
   double two_item_goals = 0.25;   // share of tasks that deliver two items
   double release_span = 30;       // releases drawn in [0, this) minutes
   double side = 20;               // the map is side x side
+  double failure_probability = 0;  // of every execution (pick and move): it fails at its end
 };
 
 // `domain_path`: the hospital domain relative to the scenario's folder.
@@ -43,6 +46,9 @@ struct WorldRun {
   int steps = 0;       // replayed by the execution check
   int goals = 0;
   int dependencies = 0;  // orderings on earlier tasks' steps (Task::after)
+  int failures = 0;      // action failures
+  int replans = 0;       // tasks planned again after them
+  int recovered = 0;     // tasks done although an action of theirs failed
   std::vector<std::string> violations;  // invariants and execution check
   double seconds = 0;  // wall time of the run (waiting for plans included)
 };
@@ -53,6 +59,7 @@ struct WorldOutcome {
   std::vector<double> task_planning_seconds;  // per task planned ahead
   std::vector<double> release_seconds;  // ReleasePlanner::release_seconds(), every run
   std::vector<double> replan_seconds;   // ReleasePlanner::replan_seconds(), every run
+  std::vector<double> failure_replan_seconds;  // ReleasePlanner::failure_replan_seconds()
 };
 WorldOutcome run_world_scenario(const std::string& text, const std::string& file_name,
                                 int threads = 1);

@@ -106,6 +106,7 @@ ActionGraph build_action_graph(const planner::LiftedTask& lifted, const planner:
     if (const int a = decoder.actor_argument(op); a >= 0) {
       const planner::Object& object = lifted.objects[op.args[a]];
       actor = object.name;
+      action.actor = actor;  // the placeholder (a plan made again keeps its robot: docs/world.md)
       action.robot_type = lifted.types.at(object.type).name;
       ++actor_uses[actor];
     }

@@ -92,7 +92,7 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
       out.planned = plan_task(request, pool_.mapping());
       if (out.planned.ok) {
         for (const Action& action : out.planned.graph.actions) {
-          world.apply(state, own_facts_key(index, 1), world.resolve(action.step));
+          world.apply(state, index, world.resolve(action.step));
         }
       }
       out.after = std::move(state);
@@ -144,9 +144,10 @@ ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgre
   const auto t0 = std::chrono::steady_clock::now();
   const WorldState now = projection(progress, run);
   TaskPlanRequest request = requests_[i];
+  // Its placeholders go on as they are (the item one carries is still on it).
   request.problem_text =
       make_problem_text(world_->task().domain_name, problem_name(request.task_id),
-                        world_->objects_text(), world_->init_text(now), request.goal);
+                        world_->objects_text(), world_->init_text(now, index), request.goal);
   const PlannedTask planned = pool_.submit(request).get();
   ReleasedTask out;
   out.planned = planned.ok;
@@ -169,7 +170,7 @@ ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgre
     if (d.action != TaskDependency::kTaskCompletion) d.action += offset;
     given.after.push_back(d);
   }
-  replan_seconds_.push_back(
+  failure_replan_seconds_.push_back(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return out;
 }
@@ -205,6 +206,7 @@ ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgr
   out.detail = detail;
   if (!planned.ok) {
     out.reason = fmt::format("{}: {}", to_string(planned.failure), planned.error);
+    runs_[run][index] = Given{};  // the run gave it no actions
     return out;
   }
   out.graph = planned.graph;
@@ -230,7 +232,7 @@ WorldState ReleasePlanner::projection(const RunProgress& progress, int run) {
     if (!ahead_[request].valid()) return;
     const Action& action = it->second.graph.actions.at(step.second);
     if (!action.step.empty()) {
-      world_->apply(state, own_facts_key(step.first, action.plan), world_->resolve(action.step));
+      world_->apply(state, step.first, world_->resolve(action.step));
     }
   };
   for (const auto& step : progress.done) apply(step);
@@ -241,8 +243,13 @@ WorldState ReleasePlanner::projection(const RunProgress& progress, int run) {
 std::vector<TaskDependency> ReleasePlanner::dependencies(const Scenario& scenario, int index,
                                                          const ActionGraph& graph,
                                                          const RunProgress& progress, int run) {
-  std::vector<StepAccess> mine;
-  for (const Action& action : graph.actions) mine.push_back(world_->access(world_->resolve(action.step)));
+  // The task's own steps still running (after a failure) share its placeholders' facts too.
+  std::vector<StepAccess> mine, mine_own;
+  for (const Action& action : graph.actions) {
+    const WorldStep step = world_->resolve(action.step);
+    mine.push_back(world_->access(step));
+    mine_own.push_back(world_->access(step, /*own=*/true));
+  }
   const int request = request_of_.at(scenario.tasks[index].id);
   auto parsed = goals_.find(request);
   if (parsed == goals_.end()) {
@@ -256,9 +263,10 @@ std::vector<TaskDependency> ReleasePlanner::dependencies(const Scenario& scenari
     if (it == given.end()) continue;  // (the task itself: its steps still running, after a failure)
     if (!ahead_[request_of_.at(scenario.tasks[task].id)].valid()) continue;  // its own world
     const Action& before = it->second.graph.actions.at(action_index);
-    const StepAccess access = world_->access(world_->resolve(before.step));
+    const bool same_task = task == index;
+    const StepAccess access = world_->access(world_->resolve(before.step), same_task);
     for (int a = 0; a < static_cast<int>(mine.size()); ++a) {
-      if (must_follow(access, mine[a])) {
+      if (must_follow(access, same_task ? mine_own[a] : mine[a])) {
         out.push_back(TaskDependency{scenario.tasks[task].id, before.name, a});
       }
     }

@@ -93,6 +93,9 @@ class ReleasePlanner {
   // found), and when the task was planned again (projection, plan instance, orderings).
   const std::vector<double>& release_seconds() const { return release_seconds_; }
   const std::vector<double>& replan_seconds() const { return replan_seconds_; }
+  // The same for each plan made again after a failure (replanner()): the failed step to the new
+  // action graph.
+  const std::vector<double>& failure_replan_seconds() const { return failure_replan_seconds_; }
   int threads() const { return pool_.threads(); }
   double waited_seconds() const { return waited_seconds_; }  // runs blocked on plans, in total
   const PlanningLatency& latency() const { return latency_; }
@@ -133,7 +136,7 @@ class ReleasePlanner {
   std::vector<std::map<int, Given>> runs_;  // per run: task index -> what it was given
   std::map<int, planner::Formula> goals_;   // per goal request, parsed in world_ once
   int replanned_ = 0;
-  std::vector<double> release_seconds_, replan_seconds_;
+  std::vector<double> release_seconds_, replan_seconds_, failure_replan_seconds_;
   bool classical_ = false;  // the domain has no durative actions: tasks have worlds
   TaskPlanPool pool_;  // last: destroyed (joined) first
 };

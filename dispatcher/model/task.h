@@ -25,8 +25,8 @@ struct Action {
   double duration = 0;         // minutes of execution at the location
   std::string binding_group;   // empty: none; same non-empty group = same robot
   std::string robot_type;      // abstract robot type from the plan (informative); may be empty
-  // Temporal plans: the abstract robot (plan object) the action binds to, e.g. "robot_1"; may be
-  // empty. Other actions of the task with the same actor are that robot's steps.
+  // The abstract robot (plan object) the action binds to, e.g. "robot_1"; may be empty. A plan
+  // made again after a failure gives its steps to the robot that played that role before. Other actions of the task with the same actor are that robot's steps.
   std::string actor;
   // Temporal plans: other abstract robots of the plan that must stay at the action's location
   // while it runs (IROS `wait_load_at_machine ?r ?h ?m`: ?h). The robot that did the actor's

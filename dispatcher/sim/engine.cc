@@ -238,25 +238,58 @@ bool Engine::take_from_source(int t, double* delay, std::string* detail) {
 RunProgress Engine::progress() const {
   RunProgress out;
   out.done = done_steps_;
-  std::vector<int> released;
-  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
-    if (tasks_[t].released) released.push_back(t);
+  // In flight: released, neither done, impossible nor replaced - in an order every ordering
+  // (within a task and across tasks) agrees with; ties go to the earlier task, then to the
+  // task's topological order.
+  std::vector<int> order_of(tasks_.size(), 0);
+  {
+    std::vector<int> released;
+    for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+      if (tasks_[t].released) released.push_back(t);
+    }
+    std::stable_sort(released.begin(), released.end(), [&](int a, int b) {
+      return scenario_.tasks[a].release < scenario_.tasks[b].release;
+    });
+    for (int k = 0; k < static_cast<int>(released.size()); ++k) order_of[released[k]] = k;
   }
-  std::stable_sort(released.begin(), released.end(), [&](int a, int b) {
-    return scenario_.tasks[a].release < scenario_.tasks[b].release;
-  });
-  for (int t : released) {
-    std::vector<int> ids;
+  std::vector<int> ids;
+  std::vector<char> in(actions_.size(), 0);
+  for (int t = 0; t < static_cast<int>(tasks_.size()); ++t) {
+    if (!tasks_[t].released) continue;
     for (int id : tasks_[t].actions) {
       const ActionStatus status = actions_[id].status;
-      if (status != ActionStatus::kDone && status != ActionStatus::kImpossible &&
-          status != ActionStatus::kReplaced) {
-        ids.push_back(id);
+      if (status == ActionStatus::kDone || status == ActionStatus::kImpossible ||
+          status == ActionStatus::kReplaced) {
+        continue;
       }
+      ids.push_back(id);
+      in[id] = 1;
     }
-    std::sort(ids.begin(), ids.end(),
-              [&](int a, int b) { return actions_[a].topo_rank < actions_[b].topo_rank; });
-    for (int id : ids) out.in_flight.emplace_back(t, actions_[id].index);
+  }
+  std::vector<int> waiting(actions_.size(), 0);
+  for (int id : ids) {
+    for (int p : actions_[id].predecessors) waiting[id] += in[p];
+  }
+  const auto later = [&](int a, int b) {  // for a min-heap on (task order, topological rank)
+    const int ta = order_of[actions_[a].task], tb = order_of[actions_[b].task];
+    return ta != tb ? ta > tb : actions_[a].topo_rank > actions_[b].topo_rank;
+  };
+  std::priority_queue<int, std::vector<int>, decltype(later)> ready(later);
+  for (int id : ids) {
+    if (waiting[id] == 0) ready.push(id);
+  }
+  std::size_t placed = 0;
+  while (!ready.empty()) {
+    const int id = ready.top();
+    ready.pop();
+    ++placed;
+    out.in_flight.emplace_back(actions_[id].task, actions_[id].index);
+    for (int succ : actions_[id].successors) {
+      if (in[succ] && --waiting[succ] == 0) ready.push(succ);
+    }
+  }
+  if (placed != ids.size()) {  // a cycle cannot be: orderings only point to later plans
+    throw std::logic_error("the orderings of the steps in flight form a cycle");
   }
   return out;
 }

@@ -13,11 +13,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <set>
 
 #include "dispatcher/sim/engine.h"
 
 namespace fleetplan::dispatcher::sim_detail {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
 
 void Engine::schedule_action_failures() {
   failure_rng_.seed(scenario_.seed);
@@ -70,8 +75,8 @@ void Engine::fail_action(int r, const std::string& reason) {
 
 // Planning task t again: its actions not started are replaced by the new plan's. So are those
 // of every task whose plan counted on a replaced step (transitively); all of them leave the
-// world's projection first, then each is planned again in release order, each from the world
-// the ones before it now leave.
+// world's projection first, t is planned again, then the others in release order, each from
+// the world the ones before it now leave.
 void Engine::replan_task(int t, const std::string& why) {
   std::vector<int> order;  // the tasks to plan again
   std::vector<std::vector<int>> rests;
@@ -112,13 +117,18 @@ void Engine::replan_task(int t, const std::string& why) {
     for (int id : rests[k]) retire(id, replaced);
     TaskRun& task = tasks_[order[k]];
     // Its completion waited on other tasks' steps for the old plan's goal: the new plan says anew.
-    for (int awaited : task.awaits) std::erase(actions_[awaited].completion_waiters, order[k]);
-    task.left -= static_cast<int>(task.awaits.size());
+    for (int awaited : task.awaits) {
+      if (actions_[awaited].status == ActionStatus::kDone) continue;  // counted off already
+      std::erase(actions_[awaited].completion_waiters, order[k]);
+      --task.left;
+    }
     task.awaits.clear();
     ++task.plans;
   }
+  // t first (its plan was made without the others' rest), then the others in release order, each
+  // from the world the ones before it now leave.
   std::vector<std::pair<int, double>> by_release;
-  for (int u : order) by_release.emplace_back(u, scenario_.tasks[u].release);
+  for (int u : order) by_release.emplace_back(u, u == t ? -kInfinity : scenario_.tasks[u].release);
   std::stable_sort(by_release.begin(), by_release.end(),
                    [](const auto& a, const auto& b) { return a.second < b.second; });
   for (const auto& [u, release] : by_release) {
@@ -190,6 +200,16 @@ void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::s
                                                     actions_[p].action->name));
     }
   }
+  // The roles its robots played go on: a placeholder's new steps go to the robot that did its
+  // steps before (it stands where they left it, holding what they loaded).
+  std::map<std::string, int> played;
+  for (int k = 0; k < first_index; ++k) {
+    const ActionState& old = actions_[task.actions[k]];
+    if (!old.action->actor.empty() && old.robot >= 0 &&
+        (old.status == ActionStatus::kDone || old.started)) {
+      played[old.action->actor] = old.robot;
+    }
+  }
   for (int k = 0; k < count; ++k) {
     const int id = base + k;
     if (actions_[id].group_rep != id) continue;
@@ -197,6 +217,13 @@ void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::s
     compute_offer(id, &reason);
     if (!reason.empty()) {
       for (int member : actions_[id].group) impossible.emplace_back(member, reason);
+      continue;
+    }
+    const auto role = played.find(actions_[id].action->actor);
+    const int r = role == played.end() ? -1 : role->second;
+    if (r >= 0 && may_serve(r) && robots_[r].state != RobotState::kFailed &&
+        actions_[id].suitability[r] > 0 && actions_[id].status == ActionStatus::kOpen) {
+      assign(r, id);
     } else {
       open_reps_.push_back(id);
     }

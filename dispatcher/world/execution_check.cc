@@ -20,7 +20,6 @@ std::string join(const std::vector<std::string>& items) {
 struct Running {
   int task = 0;
   int action = 0;
-  int key = 0;  // own_facts_key of its plan
   std::string robot;
   World::Effects effects;
 };
@@ -71,7 +70,6 @@ class Replay {
   struct Located {
     int task;
     int action;
-    int key;  // own_facts_key: its plan's placeholder facts
     World* world;
     WorldStep step;
   };
@@ -83,8 +81,7 @@ class Replay {
     if (world == nullptr || a == action_of_.end()) return std::nullopt;
     const Action& action = scenario_.tasks[t->second].graph.actions[a->second];
     if (action.step.empty()) return std::nullopt;
-    return Located{t->second, a->second, own_facts_key(t->second, action.plan), world,
-                   world->resolve(action.step)};
+    return Located{t->second, a->second, world, world->resolve(action.step)};
   }
 
   void fail(const Event& e, const std::string& text) {
@@ -99,7 +96,7 @@ class Replay {
     ++report_.steps;
     World& world = *at->world;
     WorldState& state = states_[at->world];
-    const std::vector<std::string> unmet = world.unmet_precondition(state, at->key, at->step);
+    const std::vector<std::string> unmet = world.unmet_precondition(state, at->task, at->step);
     if (!unmet.empty()) {
       fail(e, fmt::format("{} started while {} is false", at->step.text, join(unmet)));
     } else {
@@ -108,12 +105,12 @@ class Replay {
       std::string beside;
       for (const Running& r : running_) {
         if (r.task >= static_cast<int>(tasks_.size()) || tasks_[r.task].world != at->world) continue;
-        world.apply(with_running, r.key, r.effects);
+        world.apply(with_running, r.task, r.effects);
         beside += (beside.empty() ? "" : ", ") + step_name(r);
       }
       const std::vector<std::string> racy =
           beside.empty() ? std::vector<std::string>{}
-                         : world.unmet_precondition(with_running, at->key, at->step);
+                         : world.unmet_precondition(with_running, at->task, at->step);
       if (!racy.empty()) {
         fail(e, fmt::format("{} overlaps {}, which would make {} false: the steps are not "
                             "independent",
@@ -123,8 +120,8 @@ class Replay {
     std::erase_if(running_, [&](const Running& r) {
       return r.task == at->task && r.action == at->action;  // started afresh after a fault
     });
-    running_.push_back(Running{at->task, at->action, at->key, e.robot,
-                               world.effects(state, at->key, at->step)});
+    running_.push_back(Running{at->task, at->action, e.robot,
+                               world.effects(state, at->task, at->step)});
   }
 
   void completed(const Event& e) {
@@ -141,13 +138,12 @@ class Replay {
     running_.erase(it);
     for (const Running& other : running_) {
       if (tasks_[other.task].world != at->world) continue;
-      if (opposite(*at->world, done.effects, other.effects, done.key == other.key)) {
+      if (opposite(*at->world, done.effects, other.effects, done.task == other.task)) {
         fail(e, fmt::format("{} and {} overlap and write one fact in opposite directions",
                             at->step.text, step_name(other)));
       }
     }
-    at->world->apply(states_[at->world], at->key, done.effects);
-    last_key_[at->task] = at->key;
+    at->world->apply(states_[at->world], at->task, done.effects);
   }
 
   bool running(const Event& e) {
@@ -172,10 +168,7 @@ class Replay {
     if (world == nullptr) return;
     ++report_.goals;
     const std::vector<std::string> unmet =
-        world->unmet_goal(states_[world],
-                          last_key_.count(t->second) ? last_key_[t->second]
-                                                     : own_facts_key(t->second, 1),
-                          tasks_[t->second].goal);
+        world->unmet_goal(states_[world], t->second, tasks_[t->second].goal);
     if (!unmet.empty()) {
       report_.violations.push_back(fmt::format("at {:.3f}: task {} reported done while its goal "
                                                "is not reached: {} is false",
@@ -209,7 +202,6 @@ class Replay {
   std::map<std::pair<int, std::string>, int> action_of_;
   std::map<World*, WorldState> states_;
   std::vector<Running> running_;
-  std::map<int, int> last_key_;  // per task: the plan of its last finished step
   ExecutionReport report_;
 };
 

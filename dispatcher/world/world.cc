@@ -251,21 +251,21 @@ void World::apply(WorldState& state, int task, const WorldStep& step) {
 }
 
 // The atom with its bound arguments, -1 for an unbound one; nothing for a task's own fact.
-std::optional<AtomPattern> World::pattern(const planner::Atom& atom,
-                                          const std::vector<int>& bound) const {
+std::optional<AtomPattern> World::pattern(const planner::Atom& atom, const std::vector<int>& bound,
+                                          bool own) const {
   AtomPattern p;
   p.predicate = atom.predicate;
   for (const planner::Term& term : atom.args) {
     int o = term.index;
     if (term.is_variable()) o = term.index < static_cast<int>(bound.size()) ? bound[term.index] : -1;
-    if (o >= 0 && placeholder_[o]) return std::nullopt;
+    if (o >= 0 && placeholder_[o] && !own) return std::nullopt;
     p.args.push_back(o);
   }
   return p;
 }
 
 void World::collect_reads(const Formula& f, const std::vector<int>& bound,
-                          std::vector<AtomPattern>& out) const {
+                          std::vector<AtomPattern>& out, bool own) const {
   if (f.kind == Formula::Kind::kAtom) {
     if (task_.predicates[f.atom.predicate].is_derived) {
       for (int basic : basic_of_derived_[f.atom.predicate]) {
@@ -274,22 +274,22 @@ void World::collect_reads(const Formula& f, const std::vector<int>& bound,
         any.args.assign(task_.predicates[basic].parameters.size(), -1);
         out.push_back(std::move(any));
       }
-    } else if (auto p = pattern(f.atom, bound)) {
+    } else if (auto p = pattern(f.atom, bound, own)) {
       out.push_back(std::move(*p));
     }
   }
-  for (const Formula& child : f.children) collect_reads(child, bound, out);
+  for (const Formula& child : f.children) collect_reads(child, bound, out, own);
 }
 
-StepAccess World::access(const WorldStep& step) const {
+StepAccess World::access(const WorldStep& step, bool own) const {
   const planner::Action& action = task_.actions[step.action];
   std::vector<int> bound(action.num_variables, -1);
   for (std::size_t k = 0; k < step.args.size(); ++k) bound[action.parameters[k].slot] = step.args[k];
   StepAccess out;
-  collect_reads(action.precondition, bound, out.reads);
+  collect_reads(action.precondition, bound, out.reads, own);
   for (const planner::Effect& effect : action.effects) {
-    collect_reads(effect.condition, bound, out.reads);
-    if (auto write = pattern(effect.atom, bound)) {
+    collect_reads(effect.condition, bound, out.reads, own);
+    if (auto write = pattern(effect.atom, bound, own)) {
       write->add = !effect.negated;
       out.writes.push_back(std::move(*write));
     }
@@ -314,10 +314,15 @@ std::vector<std::string> World::facts(const WorldState& state) const {
   return out;
 }
 
-std::string World::init_text(const WorldState& state) const {
+std::string World::init_text(const WorldState& state) const { return init_text(state, -1); }
+
+std::string World::init_text(const WorldState& state, int task) const {
   std::vector<std::string> parts = facts(state);
   std::vector<std::string> own;
-  for (const GroundAtom& atom : initial_own_) own.push_back(atom_text(atom));
+  const auto mine = state.own.find(task);
+  for (const GroundAtom& atom : mine == state.own.end() ? initial_own_ : mine->second) {
+    own.push_back(atom_text(atom));
+  }
   std::sort(own.begin(), own.end());
   parts.insert(parts.end(), own.begin(), own.end());
   for (const planner::FunctionValue& value : task_.init_values) {

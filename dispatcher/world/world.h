@@ -50,7 +50,8 @@ struct WorldStep {
 
 struct WorldState {
   planner::AtomSet shared;
-  // Per plan (own_facts_key): its placeholder facts, once changed.
+  // Per task (index): its placeholder facts, once changed. A plan made again after a failure
+  // goes on with them: its placeholders are the roles the first plan's robots play.
   std::map<int, planner::AtomSet> own;
 };
 
@@ -68,10 +69,6 @@ struct StepAccess {
 // Whether `later` must stay after `earlier` when `earlier` comes first: `later` reads what
 // `earlier` writes, writes what it reads, or writes the opposite of what it writes.
 bool must_follow(const StepAccess& earlier, const StepAccess& later);
-
-// The key of a plan's own placeholder facts in WorldState::own: a task's plans made again after
-// a failure have placeholders of their own (Action::plan).
-inline int own_facts_key(int task, int plan) { return task * 1024 + plan; }
 
 // What a world is made of: the domain and the scenario's objects and init, placeholders and
 // their facts included (PlanningScenario::world_objects, world_init).
@@ -125,7 +122,8 @@ class World {
   void apply(WorldState& state, int task, const Effects& effects) const;
   void apply(WorldState& state, int task, const WorldStep& step);  // effects(), then apply()
 
-  StepAccess access(const WorldStep& step) const;
+  // `own`: with the task's own placeholder facts too (two steps of one task's plans).
+  StepAccess access(const WorldStep& step, bool own = false) const;
   // What a goal reads (no writes): the completion of a task whose goal counts on a step in
   // flight waits for that step.
   StepAccess access(const planner::Formula& goal) const;
@@ -137,6 +135,8 @@ class World {
   // shared facts, the placeholders' initial facts and the function values.
   const std::string& objects_text() const { return objects_; }
   std::string init_text(const WorldState& state) const;
+  // The same for planning task `task` again: its own placeholder facts as they are now.
+  std::string init_text(const WorldState& state, int task) const;
   std::string atom_text(const planner::GroundAtom& atom) const;
 
  private:
@@ -146,8 +146,9 @@ class World {
   void bind(const WorldStep& step);
   // Reads of `f` under `bound` (slot -> object, -1 unbound) into `out`.
   void collect_reads(const planner::Formula& f, const std::vector<int>& bound,
-                     std::vector<AtomPattern>& out) const;
-  std::optional<AtomPattern> pattern(const planner::Atom& atom, const std::vector<int>& bound) const;
+                     std::vector<AtomPattern>& out, bool own = false) const;
+  std::optional<AtomPattern> pattern(const planner::Atom& atom, const std::vector<int>& bound,
+                                     bool own = false) const;
 
   std::shared_ptr<const planner::pddl::ast::Domain> domain_;
   std::string objects_;

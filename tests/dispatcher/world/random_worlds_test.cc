@@ -33,6 +33,30 @@ TEST(RandomWorldsTest, EveryRunPassesTheExecutionCheck) {
   EXPECT_GT(replanned, 0);
 }
 
+// Random failures (a tenth of the executions): every failed goal task is planned again from the
+// world; the execution check still passes, and every task is done or reported.
+TEST(RandomWorldsTest, FailedStepsAreReplannedAndTheRunsStayTrue) {
+  WorldWorkloadOptions options;
+  options.failure_probability = 0.1;
+  int failures = 0, replans = 0, recovered = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    const WorldOutcome outcome = run_world_scenario(
+        make_world_scenario(seed, "../../domains/hospital/domain.pddl", options), kFile);
+    for (const WorldRun& run : outcome.runs) {
+      SCOPED_TRACE(run.policy);
+      EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
+      EXPECT_EQ(run.unexplained, 0);
+      failures += run.failures;
+      replans += run.replans;
+      recovered += run.recovered;
+    }
+  }
+  EXPECT_GT(failures, 0);
+  EXPECT_GT(replans, 0);
+  EXPECT_GT(recovered, 0);
+}
+
 // Where every step can be done (an arm in every ward, one item per task), the world predicted
 // ahead is the one each run projects at every release: no task is planned again, all are done.
 TEST(RandomWorldsTest, ThePredictionIsTheWorldWhenEveryStepIsDone) {
