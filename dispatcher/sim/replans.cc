@@ -219,14 +219,17 @@ void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::s
       for (int member : actions_[id].group) impossible.emplace_back(member, reason);
       continue;
     }
+    // Offered to that robot only (the policy decides when); should it fail, the offer is made
+    // to everyone again (reoffer).
     const auto role = played.find(actions_[id].action->actor);
     const int r = role == played.end() ? -1 : role->second;
     if (r >= 0 && may_serve(r) && robots_[r].state != RobotState::kFailed &&
-        actions_[id].suitability[r] > 0 && actions_[id].status == ActionStatus::kOpen) {
-      assign(r, id);
-    } else {
-      open_reps_.push_back(id);
+        actions_[id].suitability[r] > 0) {
+      for (int other = 0; other < static_cast<int>(robots_.size()); ++other) {
+        if (other != r) actions_[id].suitability[other] = 0;
+      }
     }
+    open_reps_.push_back(id);
   }
   if (!impossible.empty()) propagate_impossible(std::move(impossible));
   if (task.left == 0 && !task.done) complete_task(u);  // the goal holds already
