@@ -99,5 +99,33 @@ TEST(EventReader, RefusesListsThatDoNotFitTheRobotsState) {
             "");
 }
 
+// Action failures (docs/world.md): kind action_failed names a task and one of its actions; the
+// `failures` section gives per-capability probabilities in [0, 1).
+TEST(EventReader, ReadsActionFailuresAndFailureProbabilities) {
+  const Scenario s = read(R"(events:
+  - {time: "09:02", task: t1, action: move, kind: action_failed, reason: wheel slip}
+  - {time: 1, robot: turtlebot1, kind: fail}
+failures: {move: 0.25}
+)");
+  ASSERT_EQ(s.action_failures.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.action_failures[0].time, 2);
+  EXPECT_EQ(s.action_failures[0].task, "t1");
+  EXPECT_EQ(s.action_failures[0].action, "move");
+  EXPECT_EQ(s.action_failures[0].reason, "wheel slip");
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.failure_probability.at("move"), 0.25);
+  EXPECT_NE(error_of("events:\n  - {time: 1, task: t9, action: move, kind: action_failed}\n")
+                .find("events[0].task: unknown task 't9'"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - {time: 1, task: t1, action: fly, kind: action_failed}\n")
+                .find("events[0].action: task t1 has no action 'fly'"),
+            std::string::npos);
+  EXPECT_NE(error_of("events:\n  - {time: 1, task: t1, kind: action_failed}\n").find("action"),
+            std::string::npos);
+  EXPECT_NE(error_of("failures: {move: 1.5}\n").find("failures.move: a failure probability is in "
+                                                    "[0, 1), got 1.5"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace fleetplan::dispatcher

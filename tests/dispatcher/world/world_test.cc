@@ -30,6 +30,14 @@ World hospital_world() {
                {"mobile_1", "arm_1"});
 }
 
+std::string testing_robot(const SimulationResult& run, const std::string& task,
+                          const std::string& action) {
+  for (const ActionOutcome& a : run.actions) {
+    if (a.task == task && a.action == action) return a.robot;
+  }
+  return "?";
+}
+
 bool has(const std::vector<std::string>& facts, const std::string& fact) {
   return std::find(facts.begin(), facts.end(), fact) != facts.end();
 }
@@ -168,6 +176,50 @@ TEST(WorldTest, AGoalTaskIsPlannedAgainWhenTheWorldIsNotThePredictedOne) {
   for (const Action& action : b->graph.actions) steps.push_back(action.step);
   EXPECT_TRUE(has(steps, "(load arm_1 tray pharmacy mobile_1)")) << testing::PrintToString(steps);
   EXPECT_TRUE(b->after.empty());
+}
+
+// A failed step (problems/e2e/hospital-failure.yaml: tray-a's load slips at 4.5): its effects do
+// not happen; tray-a is planned again from the world (the tray still at the pharmacy; its cart,
+// already there, goes on with the new steps), tray-b - whose plan counted on tray-a's unload - is
+// planned again too, and every policy's run passes the execution check.
+TEST(WorldTest, AFailedStepIsReplannedFromTheWorldAndSoAreTheTasksThatCountedOnIt) {
+  const PlanningScenario input =
+      read_planning_scenario_file(kSource + "/problems/e2e/hospital-failure.yaml");
+  ASSERT_EQ(input.scenario.action_failures.size(), 1u);
+  ReleasePlanner planner(input.scenario, input.requests, input.mapping,
+                         {1, input.latency, input.world()});
+  std::vector<SimulationResult> runs;
+  for (const std::string& policy : policy_names()) {
+    SimulationOptions options;
+    options.policy = policy;
+    options.task_source = planner.source();
+    options.replan = planner.replanner();
+    runs.push_back(simulate(input.scenario, options));
+  }
+  const std::vector<WorldTask> worlds = planner.world_tasks(input.scenario);
+  for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
+    const SimulationResult& run = runs[r];
+    SCOPED_TRACE(run.policy);
+    EXPECT_EQ(run.metrics.action_failures, 1);
+    EXPECT_EQ(run.metrics.replans, 2);  // tray-a, and tray-b that counted on it
+    EXPECT_EQ(run.metrics.tasks_recovered, 1);
+    EXPECT_EQ(run.metrics.tasks_done, 3);
+    EXPECT_EQ(run.metrics.actions_not_done, 0);  // the replaced ones are not counted
+    const Scenario dispatched = planner.planned_scenario(input.scenario, r);
+    std::vector<std::string> steps;
+    for (const Action& action : dispatched.tasks[0].graph.actions) {
+      if (action.plan == 2) steps.push_back(action.step);
+    }
+    // Its cart stands at the pharmacy already: the new plan loads there, then drives.
+    ASSERT_FALSE(steps.empty());
+    EXPECT_EQ(steps.front(), "(load arm_1 tray pharmacy mobile_1)") << testing::PrintToString(steps);
+    EXPECT_EQ(testing_robot(run, "tray-a", "drive"), testing_robot(run, "tray-a", "unload@2"));
+    EXPECT_TRUE(check_invariants(dispatched, run).empty())
+        << testing::PrintToString(check_invariants(dispatched, run));
+    const ExecutionReport check = check_execution(dispatched, worlds, run);
+    EXPECT_TRUE(check.ok()) << testing::PrintToString(check.violations);
+  }
+  EXPECT_EQ(planner.failure_replan_seconds().size(), 2 * runs.size());
 }
 
 }  // namespace
