@@ -136,10 +136,7 @@ void Engine::replan_task(int t, const std::string& why) {
     if (u == t) {
       given = std::move(probe_);  // planned above, from the same world: nothing finished since
     } else {
-      const auto t0 = std::chrono::steady_clock::now();
-      given = options_.replan(u, scenario_.tasks[u], now_, progress());
-      result_.replanning_seconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      given = options_.replan(u, scenario_.tasks[u], now_, progress());  // timed by fail_action
     }
     install_plan(u, std::move(given),
                  u == t ? why : fmt::format("{} was planned again", scenario_.tasks[t].id));
