@@ -44,7 +44,13 @@
 // - Plan at release (options.task_source): a task's graph comes from the source when the task
 //   is released; its actions are offered then, or `delay` minutes later (planning latency). A
 //   task the source could not plan is released without actions and reported ("not planned").
-// Deterministic: no randomness; ties go to the lower index.
+// - Orderings across tasks (Task::after): an action waits for a step of an earlier task like
+//   for a predecessor; a task's completion may wait for one (TaskDependency::kTaskCompletion).
+// - Action failures (replans.cc, docs/world.md): a scenario `action_failed` event, or a draw of
+//   Scenario::failure_probability, fails an executing action - its effects do not happen; with
+//   options.replan its task is planned again (its actions not started replaced, the tasks that
+//   counted on them too), else the action is offered again.
+// Deterministic: ties go to the lower index; failure draws use the scenario's seed.
 #pragma once
 
 #include <functional>
