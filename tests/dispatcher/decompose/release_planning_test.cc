@@ -169,7 +169,7 @@ std::string planning_text(const std::string& extra) {
 
 TEST(ReleasePlannerTest, PlansEachTaskOnceForEveryRun) {
   const PlanningScenario input = read_planning_scenario(planning_text(""), kFile);
-  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency});
+  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency, {}});
   std::vector<SimulationResult> runs;
   for (const char* policy : {"auction", "greedy"}) {
     SimulationOptions options;
@@ -227,7 +227,7 @@ TEST(ReleasePlannerTest, ATaskOverItsOwnBudgetIsReportedAndTheRunGoesOn) {
   EXPECT_EQ(input.requests[1].planner.config, "astar-blind");  // the section's, not overridden
   EXPECT_DOUBLE_EQ(input.requests[1].planner.time_limit_s, 60);
   EXPECT_EQ(input.requests[3].planner.config, "lama-first");
-  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency});
+  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency, {}});
   SimulationOptions options;
   options.task_source = planner.source();
   const SimulationResult run = simulate(input.scenario, options);
@@ -251,7 +251,7 @@ TEST(ReleasePlannerTest, MeasuredLatencyOffersAfterThePlanningTime) {
   const PlanningScenario input = read_planning_scenario(
       planning_text("  planning_latency: measured\n  planning_latency_scale: 1000000\n"), kFile);
   ASSERT_EQ(input.latency.kind, PlanningLatency::Kind::kMeasured);
-  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency});
+  ReleasePlanner planner(input.scenario, input.requests, input.mapping, {1, input.latency, {}});
   SimulationOptions options;
   options.task_source = planner.source();
   const SimulationResult run = simulate(input.scenario, options);

@@ -140,7 +140,7 @@ TEST(WorldTest, ALaterTaskIsPlannedFromTheWorldTheEarlierOneLeaves) {
 // condition.
 TEST(WorldTest, TheExecutionCheckCatchesAPlanMadeForAWorldThatNoLongerExists) {
   const PlanningScenario input = read_planning_scenario_file(kHospital);
-  ReleasePlanner stale(input.scenario, input.requests, input.mapping, {1, input.latency});
+  ReleasePlanner stale(input.scenario, input.requests, input.mapping, {1, input.latency, {}});
   ASSERT_FALSE(stale.has_world());  // no world given: goals planned from the fixed init
   SimulationOptions options;
   options.task_source = stale.source();
