@@ -85,11 +85,7 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
       WorldState state = previous.valid() ? previous.get().after : world.initial_state();
       Ahead out;
       out.world = world.facts(state);
-      TaskPlanRequest request = requests_[i];
-      request.problem_text =
-          make_problem_text(world.task().domain_name, problem_name(request.task_id),
-                            world.objects_text(), world.init_text(state), request.goal);
-      out.planned = plan_task(request, pool_.mapping());
+      out.planned = plan_task(goal_request(i, world, world.init_text(state)), pool_.mapping());
       if (out.planned.ok) {
         for (const Action& action : out.planned.graph.actions) {
           world.apply(state, index, world.resolve(action.step));
@@ -100,6 +96,15 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
     });
     previous = ahead_[i];
   }
+}
+
+TaskPlanRequest ReleasePlanner::goal_request(int i, const World& world,
+                                             const std::string& init) const {
+  TaskPlanRequest request = requests_[i];
+  request.problem_text =
+      make_problem_text(world.task().domain_name, problem_name(request.task_id),
+                        world.objects_text(), init, request.goal);
+  return request;
 }
 
 ReleasePlanner::~ReleasePlanner() {
@@ -143,12 +148,9 @@ ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgre
   const int plan = ++given.plans;
   const auto t0 = std::chrono::steady_clock::now();
   const WorldState now = projection(progress, run);
-  TaskPlanRequest request = requests_[i];
   // Its placeholders go on as they are (the item one carries is still on it).
-  request.problem_text =
-      make_problem_text(world_->task().domain_name, problem_name(request.task_id),
-                        world_->objects_text(), world_->init_text(now, index), request.goal);
-  const PlannedTask planned = pool_.submit(request).get();
+  const PlannedTask planned =
+      pool_.submit(goal_request(i, *world_, world_->init_text(now, index))).get();
   ReleasedTask out;
   out.planned = planned.ok;
   if (!planned.ok) {
@@ -188,12 +190,8 @@ ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgr
     // Plan from the world as it is: the prediction must be the run's projection, else plan again.
     const WorldState now = projection(progress, run);
     if (world_->facts(now) != ahead_[i].get().world) {
-      TaskPlanRequest request = requests_[i];
-      request.problem_text =
-          make_problem_text(world_->task().domain_name, problem_name(request.task_id),
-                            world_->objects_text(), world_->init_text(now), request.goal);
       const auto t1 = std::chrono::steady_clock::now();
-      planned = pool_.submit(request).get();
+      planned = pool_.submit(goal_request(i, *world_, world_->init_text(now))).get();
       waited_seconds_ +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
       ++replanned_;

@@ -116,6 +116,8 @@ class ReleasePlanner {
   ReleasedTask replan(int index, const Task& task, const RunProgress& progress, int run);
   ReleasedTask release(int index, const Task& task, const RunProgress& progress, int run);
   const PlannedTask& plan_of(int request) const;
+  // Goal request `i` as a problem over `world`'s objects from the facts `init`.
+  TaskPlanRequest goal_request(int i, const World& world, const std::string& init) const;
   // The world of the run when task `index` is released: the done steps, then those in flight.
   WorldState projection(const RunProgress& progress, int run);
   std::vector<TaskDependency> dependencies(const Scenario& scenario, int index,

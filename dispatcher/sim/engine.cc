@@ -357,19 +357,25 @@ void Engine::release(int t) {
   offer(t);
 }
 
+// Each of `ids` that waits for an action that can no longer be done, with the reason.
+void Engine::add_impossible_waits(const std::vector<int>& ids,
+                                  std::vector<std::pair<int, std::string>>& out) const {
+  for (int id : ids) {
+    for (int p : actions_[id].predecessors) {
+      if (actions_[p].status != ActionStatus::kImpossible) continue;
+      out.emplace_back(id, fmt::format("waits for {}/{}, which cannot be done",
+                                       scenario_.tasks[actions_[p].task].id,
+                                       actions_[p].action->name));
+    }
+  }
+}
+
 void Engine::offer(int t) {
   TaskRun& task = tasks_[t];
   for (int id : task.actions) actions_[id].status = ActionStatus::kOpen;
   // An ordering on an action of an earlier task that can no longer be done (Task::after).
   std::vector<std::pair<int, std::string>> waits;
-  for (int id : task.actions) {
-    for (int p : actions_[id].predecessors) {
-      if (actions_[p].status != ActionStatus::kImpossible) continue;
-      waits.emplace_back(id, fmt::format("waits for {}/{}, which cannot be done",
-                                         scenario_.tasks[actions_[p].task].id,
-                                         actions_[p].action->name));
-    }
-  }
+  add_impossible_waits(task.actions, waits);
   if (!waits.empty()) propagate_impossible(std::move(waits));
   mark_impossible(t);
   std::vector<int> reps;

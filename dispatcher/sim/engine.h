@@ -212,7 +212,9 @@ class Engine {
   bool process_batch();  // the events at the queue's next time; false past the time limit
   void settle(bool trigger);
   void release(int task);
-  void offer(int task);  // its actions go on offer (at release, or after a planning latency)
+  void offer(int task);
+  void add_impossible_waits(const std::vector<int>& ids,
+                            std::vector<std::pair<int, std::string>>& out) const;  // its actions go on offer (at release, or after a planning latency)
   // Plan at release: the task's graph from options_.task_source, indexed; false if not planned.
   bool take_from_source(int task, double* delay, std::string* detail);
   RunProgress progress() const;

@@ -62,9 +62,8 @@ void Engine::fail_action(int r, const std::string& reason) {
   emit(EventKind::kActionFailed, r, id, reason);
   actions_[id].fails = false;
   // The robot stops; the execution is thrown away (a new attempt starts afresh).
+  // The lost work is marked when it starts afresh (begin_attempt) or at the end (finalize).
   give_back(r, {actions_[id].group_rep}, "failed: " + reason, /*keep_partial=*/false);
-  for (int k : actions_[id].exec_segments) result_.segments[k].kind = SegmentKind::kAborted;
-  actions_[id].exec_segments.clear();
   if (options_.replan) {
     const auto t0 = std::chrono::steady_clock::now();
     replan_task(t, fmt::format("{} failed at {:.3f} ({})", actions_[id].action->name, now_, reason));
@@ -187,16 +186,13 @@ void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::s
             fmt::format("{}; new plan: {}", why,
                         steps.empty() ? std::string("nothing left to do")
                                       : fmt::format("{}", fmt::join(steps, " "))));
-  for (int k = 0; k < count; ++k) actions_[base + k].status = ActionStatus::kOpen;
-  std::vector<std::pair<int, std::string>> impossible;
+  std::vector<int> added;
   for (int k = 0; k < count; ++k) {
-    for (int p : actions_[base + k].predecessors) {
-      if (actions_[p].status != ActionStatus::kImpossible) continue;
-      impossible.emplace_back(base + k, fmt::format("waits for {}/{}, which cannot be done",
-                                                    scenario_.tasks[actions_[p].task].id,
-                                                    actions_[p].action->name));
-    }
+    actions_[base + k].status = ActionStatus::kOpen;
+    added.push_back(base + k);
   }
+  std::vector<std::pair<int, std::string>> impossible;
+  add_impossible_waits(added, impossible);
   // The roles its robots played go on: a placeholder's new steps go to the robot that did its
   // steps before (it stands where they left it, holding what they loaded).
   std::map<std::string, int> played;

@@ -217,7 +217,7 @@ std::vector<std::string> World::unmet_goal(const WorldState& state, int task,
 World::Effects World::effects(const WorldState& state, int task, const WorldStep& step) {
   const AtomSet& current = view(state, task);
   bind(step);
-  // apply_action on an empty set collects the adds; on the full set, what it removes.
+  // The step applied to a copy: what it added, and the basic atoms it removed.
   AtomSet after = current;
   planner::apply_action(task_.actions[step.action], binding_, current, *eval_, after);
   Effects out;
