@@ -54,6 +54,8 @@ class ReleasePlanner {
     int threads = 0;  // 0: one per core
     PlanningLatency latency;
     WorldDescription world;  // no domain_file: goals are planned from the initial world
+    // Keep the world also without goal requests (live mode: goal tasks may come later).
+    bool keep_world = false;
   };
 
   // `requests` name tasks of `scenario` by id, in release order (PlanningScenario::requests).
@@ -97,6 +99,22 @@ class ReleasePlanner {
   // action graph.
   const std::vector<double>& failure_replan_seconds() const { return failure_replan_seconds_; }
   int threads() const { return pool_.threads(); }
+
+  // Live mode (live/protocol.h) - the last source()'s run:
+  // A task released in the session, planned at its release: a goal from the world as it is
+  // then (the run's projection), a problem file at once in its own. Returns its request's
+  // index. Throws std::invalid_argument when the task has a request already.
+  int add_request(TaskPlanRequest request);
+  bool has_shared_world() const { return world_ != nullptr; }
+  // "(at tray ward-a)" in the world (World::parse_fact); throws WorldError, also without one.
+  planner::GroundAtom parse_fact(const std::string& fact) const;
+  // Sensing: facts observed true (`set`) or false (`clear`) in the run's world now, after the
+  // steps done so far; later plans start from them.
+  void observe(const RunProgress& progress, const std::vector<planner::GroundAtom>& set,
+               const std::vector<planner::GroundAtom>& clear);
+  // The run's world now (steps done, observations): World::facts(). Throws WorldError without
+  // a world.
+  std::vector<std::string> facts(const RunProgress& progress);
   double waited_seconds() const { return waited_seconds_; }  // runs blocked on plans, in total
   const PlanningLatency& latency() const { return latency_; }
 
@@ -112,15 +130,27 @@ class ReleasePlanner {
     ActionGraph graph;  // every plan's actions, in the order the simulator indexed them
     std::vector<TaskDependency> after;
     int plans = 1;
+    std::string task_id;
+    bool in_world = false;  // a goal task of the shared world (else its own, or none)
+  };
+  // A run's world: the initial one with the steps done so far (the first `applied` of
+  // RunProgress::done) and the observations, kept up as the run goes.
+  struct RunWorld {
+    WorldState state;
+    std::size_t applied = 0;
   };
   ReleasedTask replan(int index, const Task& task, const RunProgress& progress, int run);
   ReleasedTask release(int index, const Task& task, const RunProgress& progress, int run);
   const PlannedTask& plan_of(int request) const;
-  // Goal request `i` as a problem over `world`'s objects from the facts `init`.
-  TaskPlanRequest goal_request(int i, const World& world, const std::string& init) const;
-  // The world of the run when task `index` is released: the done steps, then those in flight.
+  // A goal request as a problem over `world`'s objects from the facts `init`.
+  static TaskPlanRequest goal_request(TaskPlanRequest request, const World& world,
+                                      const std::string& init);
+  void apply_step(WorldState& state, const std::pair<int, int>& step, int run);
+  // The run's world with the steps done so far (RunWorld, caught up).
+  WorldState& current(const RunProgress& progress, int run);
+  // The world of the run when task `index` is released: current(), then the steps in flight.
   WorldState projection(const RunProgress& progress, int run);
-  std::vector<TaskDependency> dependencies(const Scenario& scenario, int index,
+  std::vector<TaskDependency> dependencies(const std::string& task_id, int index,
                                            const ActionGraph& graph,
                                            const RunProgress& progress, int run);
 
@@ -130,12 +160,13 @@ class ReleasePlanner {
   std::vector<std::shared_future<Ahead>> ahead_;           // goal tasks, with a world
   PlanningLatency latency_;
   double waited_seconds_ = 0;
-  Scenario scenario_;                       // the tasks (ids, releases) the requests name
   std::shared_ptr<const planner::pddl::ast::Domain> domain_;  // parsed once
   std::unique_ptr<World> world_;            // the simulation's thread
   std::unique_ptr<World> chain_world_;      // the chain's (one job at a time)
   std::vector<std::unique_ptr<World>> own_worlds_;  // problem-file tasks', for world_tasks()
+  std::vector<char> in_world_;  // per request: a goal task of the shared world
   std::vector<std::map<int, Given>> runs_;  // per run: task index -> what it was given
+  std::vector<RunWorld> run_worlds_;        // per run
   std::map<int, planner::Formula> goals_;   // per goal request, parsed in world_ once
   int replanned_ = 0;
   std::vector<double> release_seconds_, replan_seconds_, failure_replan_seconds_;

@@ -178,8 +178,11 @@ void read_placeholders(const YamlField& field, const YamlField& root,
   if (auto problems = field.find("placeholder_problems")) {
     out.placeholders.problems = read_bool(*problems);
   }
+  // A file without tasks is a live fleet (fleetplan serve): its goal tasks come later.
   bool generate = out.placeholders.problems;
-  if (auto tasks = root.find("tasks"); tasks && tasks->is_sequence()) {
+  const auto tasks = root.find("tasks");
+  if (!tasks || (tasks->is_sequence() && tasks->items().empty())) generate = true;
+  if (tasks && tasks->is_sequence()) {
     for (const YamlField& task : tasks->items())
       generate = generate || (task.is_map() && task.find("goal"));
   }

@@ -49,6 +49,8 @@ struct PlanningScenario {
 // Throws planner::FileError when the file cannot be read, ScenarioError when it is invalid.
 // Relative paths inside the file are relative to the file's folder.
 PlanningScenario read_planning_scenario_file(const std::string& path);
-PlanningScenario read_planning_scenario(std::string_view text, const std::string& file_name);
+// `tasks_optional`: a fleet for `fleetplan serve`, whose tasks may all be released live.
+PlanningScenario read_planning_scenario(std::string_view text, const std::string& file_name,
+                                        bool tasks_optional = false);
 
 }  // namespace fleetplan::dispatcher

@@ -54,8 +54,9 @@ struct PlanningScenario;
 
 // scenario_reader.cc: the reader both entry points share; `planning` is null for a plain
 // scenario (then a `pddl` section is an error) and receives the PDDL parts otherwise.
+// `tasks_optional`: a fleet for live mode, whose tasks may all come later.
 Scenario read_scenario_parts(const YamlField& root, const std::string& file_name,
-                             PlanningScenario* planning);
+                             PlanningScenario* planning, bool tasks_optional = false);
 
 // pddl_reader.cc: the `pddl` section (domain, planner, mapping) ...
 // `root` and `robots` (read already) give the fleet's robot types for the placeholders.

@@ -175,7 +175,7 @@ Location read_place(const YamlField& field, const PlaceBook& places) {
 }
 
 Scenario read_scenario_parts(const YamlField& root, const std::string& file_name,
-                             PlanningScenario* planning) {
+                             PlanningScenario* planning, bool tasks_optional) {
   // An empty document has no position of its own: point at its start.
   if (root.is_null())
     throw ScenarioError(root.source().locate(YAML::Mark()), "the scenario is empty");
@@ -251,10 +251,11 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
   if (pddl_section)
     read_pddl_section(*pddl_section, file_name, places, root, scenario.robots, *planning);
 
-  const YamlField tasks = root.require("tasks");
+  const std::optional<YamlField> tasks =
+      tasks_optional ? root.find("tasks") : std::optional<YamlField>(root.require("tasks"));
   std::set<std::string> task_ids;
   std::map<std::string, PddlTaskFields> pddl_tasks;
-  for (const YamlField& item : tasks.items()) {
+  for (const YamlField& item : tasks ? tasks->items() : std::vector<YamlField>{}) {
     PddlTaskFields pddl;
     Task task = read_task(item, places, start_clock, pddl_section ? &pddl : nullptr);
     if (!task_ids.insert(task.id).second) {
@@ -263,7 +264,7 @@ Scenario read_scenario_parts(const YamlField& root, const std::string& file_name
     if (pddl.present()) pddl_tasks.emplace(task.id, std::move(pddl));
     scenario.tasks.push_back(std::move(task));
   }
-  if (scenario.tasks.empty()) tasks.fail("a scenario needs at least one task");
+  if (scenario.tasks.empty() && !tasks_optional) tasks->fail("a scenario needs at least one task");
   // Action failures name a task, and (for a task given as actions) one of its actions.
   if (auto events = root.find("events")) {
     for (const YamlField& item : events->items()) {
@@ -297,9 +298,11 @@ Scenario read_scenario(std::string_view text, const std::string& file_name) {
   return read_scenario_parts(parse_yaml(text, file_name), file_name, nullptr);
 }
 
-PlanningScenario read_planning_scenario(std::string_view text, const std::string& file_name) {
+PlanningScenario read_planning_scenario(std::string_view text, const std::string& file_name,
+                                        bool tasks_optional) {
   PlanningScenario planning;
-  planning.scenario = read_scenario_parts(parse_yaml(text, file_name), file_name, &planning);
+  planning.scenario =
+      read_scenario_parts(parse_yaml(text, file_name), file_name, &planning, tasks_optional);
   return planning;
 }
 

@@ -1,7 +1,6 @@
 #include "dispatcher/live/fleet_reader.h"
 
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include <cerrno>
 #include <cstring>
@@ -10,7 +9,6 @@
 #include <set>
 #include <sstream>
 
-#include "dispatcher/decompose/plan_scenario.h"
 #include "dispatcher/io/scenario_error.h"
 #include "dispatcher/io/scenario_reader.h"
 
@@ -39,19 +37,10 @@ Fleet read_fleet(std::string_view text, const std::string& file_name) {
   if (root.is_null()) throw ScenarioError(root.source().locate(YAML::Mark()), "the file is empty");
   Fleet fleet;
   if (root.is_map() && root.find("pddl")) {
-    auto planning = std::make_shared<PlanningScenario>(read_planning_scenario(text, file_name));
-    const PlannedScenario planned = plan_scenario(planning->scenario, planning->requests,
-                                                  planning->mapping, planning->planner_threads);
-    for (const PlannedTask& task : planned.tasks) {
-      if (task.ok) {
-        spdlog::info("task {}: {} steps planned in {:.3f}s", task.task_id, task.plan.size(),
-                     task.planning_seconds);
-      } else {
-        spdlog::warn("task {} not planned ({}): {}", task.task_id, to_string(task.failure),
-                     task.error);
-      }
-    }
-    fleet.scenario = planned.scenario;
+    // Its PDDL tasks are planned by the session (LiveSession), at their release.
+    auto planning = std::make_shared<PlanningScenario>(
+        read_planning_scenario(text, file_name, /*tasks_optional=*/true));
+    fleet.scenario = planning->scenario;
     if (auto locations = root.find("locations")) {
       fleet.places = read_places(*locations, fleet.scenario.map);
     }

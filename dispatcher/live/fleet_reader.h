@@ -17,7 +17,8 @@ namespace fleetplan::dispatcher {
 struct Fleet {
   Scenario scenario;                       // robots, map, settings; tasks only from a scenario file
   std::map<std::string, Location> places;  // the `locations` section
-  // A planning scenario's domain, mapping and world, for tasks given as PDDL; else null.
+  // A planning scenario's domain, mapping and world, for tasks given as PDDL; else null. Its
+  // PDDL tasks have no graphs yet: LiveSession plans them at their release.
   std::shared_ptr<const PlanningScenario> planning;
 };
 

@@ -28,6 +28,10 @@ const char* to_string(CommandKind kind) {
       return "task_done";
     case CommandKind::kDeadlineMissed:
       return "deadline_missed";
+    case CommandKind::kReplanned:
+      return "replanned";
+    case CommandKind::kTaskFailed:
+      return "task_failed";
   }
   return "?";
 }
@@ -39,6 +43,8 @@ LiveError::LiveError(std::string field, const std::string& message)
 LiveDispatcher::LiveDispatcher(const Scenario& fleet, const LiveOptions& options) {
   SimulationOptions sim;
   sim.policy = options.policy;
+  sim.task_source = options.task_source;
+  sim.replan = options.replan;
   engine_ = std::make_unique<sim_detail::Engine>(fleet, sim, /*external_execution=*/true);
   engine_->advance_to(0);  // tasks of the fleet file released at minute 0
 }
@@ -62,17 +68,35 @@ void LiveDispatcher::advance_to(double minute) {
   engine_->advance_to(minute);
 }
 
-void LiveDispatcher::release_task(Task task) {
+void LiveDispatcher::release_task(Task task, bool planned_at_release) {
   if (finished_) throw LiveError("", "the session has ended");
-  for (const Task& known : scenario().tasks) {
-    if (known.id == task.id) throw LiveError("task.id", "task " + task.id + " was released before");
-  }
+  if (has_task(task.id)) throw LiveError("task.id", "task " + task.id + " was released before");
   try {
     task.graph.validate();
   } catch (const std::invalid_argument& e) {
     throw LiveError("task.actions", e.what());
   }
-  engine_->add_task(std::move(task));
+  engine_->add_task(std::move(task), planned_at_release);
+}
+
+RunProgress LiveDispatcher::progress() const {
+  return engine_->progress();
+}
+
+bool LiveDispatcher::has_task(const std::string& id) const {
+  for (const Task& known : scenario().tasks) {
+    if (known.id == id) return true;
+  }
+  return false;
+}
+
+const Action& LiveDispatcher::action(int task, int index) const {
+  return *engine_->action_state(task, index).action;
+}
+
+void LiveDispatcher::check_report(const std::string& robot, const std::string& task,
+                                  const std::string& action) const {
+  check_current(robot_index(robot), task, action);
 }
 
 void LiveDispatcher::robot_joined(Robot robot) {
@@ -194,6 +218,12 @@ std::vector<Command> LiveDispatcher::take_commands() {
       case EventKind::kDeadlineMissed:
         c.kind = CommandKind::kDeadlineMissed;
         break;
+      case EventKind::kTaskReplanned:
+        c.kind = CommandKind::kReplanned;
+        break;
+      case EventKind::kTaskFailed:
+        c.kind = CommandKind::kTaskFailed;
+        break;
       default:
         continue;  // rounds, arrivals, completions: the bridge knows or does not need them
     }
@@ -202,18 +232,19 @@ std::vector<Command> LiveDispatcher::take_commands() {
     c.task = event.task;
     c.action = event.action;
     if (c.kind == CommandKind::kCancel || c.kind == CommandKind::kUnassignable ||
-        c.kind == CommandKind::kDeadlineMissed) {
+        c.kind == CommandKind::kDeadlineMissed || c.kind == CommandKind::kReplanned ||
+        c.kind == CommandKind::kTaskFailed) {
       c.reason = event.detail;
     }
     for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) {
       if (s.tasks[t].id != event.task) continue;
       c.emergency = s.tasks[t].is_emergency();
-      const auto& actions = s.tasks[t].graph.actions;
-      for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
-        if (actions[a].name != event.action) continue;
-        c.capability = actions[a].capability;
-        c.at = actions[a].location;
-        c.duration = actions[a].duration;
+      for (int a = 0; a < engine_->action_count(t); ++a) {
+        const Action& action = this->action(t, a);
+        if (action.name != event.action) continue;
+        c.capability = action.capability;
+        c.at = action.location;
+        c.duration = action.duration;
         c.remaining = engine_->action_state(t, a).remaining;
       }
     }

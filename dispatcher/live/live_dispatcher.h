@@ -22,6 +22,7 @@
 
 #include "dispatcher/model/scenario.h"
 #include "dispatcher/sim/result.h"
+#include "dispatcher/sim/simulator.h"
 #include "planner/errors.h"
 
 namespace fleetplan::dispatcher {
@@ -40,6 +41,8 @@ enum class CommandKind {
   kUnassignable,    // nobody can ever do the action (`reason`); no robot named
   kTaskDone,        // last action of the task finished
   kDeadlineMissed,  // the task finished after its deadline
+  kReplanned,       // the task was planned again after a failure (`reason`: why, the new steps)
+  kTaskFailed,      // the task can no longer be done (`reason`: not planned, no plan any more)
 };
 const char* to_string(CommandKind kind);
 
@@ -54,7 +57,7 @@ struct Command {
   double duration = 0;     // assign, start: listed execution time
   double remaining = 0;    // start, preempt, resume: execution time left
   bool emergency = false;
-  std::string reason;  // cancel, unassignable, deadline_missed
+  std::string reason;  // cancel, unassignable, deadline_missed, replanned, task_failed
 };
 
 // A live input that cannot be applied; `field` names the input that is wrong ("robot",
@@ -70,6 +73,12 @@ class LiveError : public planner::InputError {
 
 struct LiveOptions {
   std::string policy = "auction";  // see policy_names()
+  // Plan at release and after failures, as in the simulator (sim/simulator.h): the fleet's
+  // tasks and those released with planned_at_release get their graphs from the source; a failed
+  // action's task is planned again by the replanner. LiveSession sets both for a planning
+  // scenario (decompose/release_planner.h).
+  TaskSource task_source;
+  TaskReplanner replan;
 };
 
 class LiveDispatcher {
@@ -86,8 +95,9 @@ class LiveDispatcher {
   void advance_to(double minute);  // LiveError("time") if it goes back
 
   // A task with its action graph (ActionGraph::validate()d), released now. A task of the same
-  // id may not be released twice.
-  void release_task(Task task);
+  // id may not be released twice. `planned_at_release`: the graph comes from the task source
+  // (LiveOptions::task_source), now; a task it cannot plan gets task_failed.
+  void release_task(Task task, bool planned_at_release = false);
   void robot_joined(Robot robot);  // a new name, or one that left
   void robot_left(const std::string& robot, const std::string& reason = "robot left");
 
@@ -98,6 +108,15 @@ class LiveDispatcher {
   void failed(const std::string& robot, const std::string& reason, const std::string& task = {},
               const std::string& action = {});
   void position(const std::string& robot, const Point& point);
+  // Throws the LiveError finished() or failed() would for these arguments, and changes nothing.
+  void check_report(const std::string& robot, const std::string& task = {},
+                    const std::string& action = {}) const;
+
+  // What the run has done and has in flight (the world's projection, docs/world.md).
+  RunProgress progress() const;
+  bool has_task(const std::string& id) const;
+  // Task `task`'s `index`-th action: its graph's, then those of plans made again ("pick@2").
+  const Action& action(int task, int index) const;
 
   // The commands produced since the last call, in order.
   std::vector<Command> take_commands();

@@ -7,7 +7,7 @@
 #include <optional>
 #include <regex>
 
-#include "dispatcher/decompose/task_planner.h"
+#include "dispatcher/decompose/release_planner.h"
 #include "dispatcher/io/scenario_error.h"
 
 namespace fleetplan::dispatcher {
@@ -42,25 +42,6 @@ std::string optional_text(const YamlField& root, const char* key) {
   return field ? field->text() : std::string();
 }
 
-// Tasks given as a PDDL problem or goal: planned in their own instance (decompose/), at once.
-TaskPlannerHook pddl_task_planner(std::shared_ptr<const PlanningScenario> planning) {
-  return [planning](const YamlField& field, const PlaceBook& places) {
-    PddlTaskFields fields;
-    Task task = read_task(field, places, 0, &fields);
-    if (!fields.present()) return task;
-    const PlannedTask planned =
-        plan_task(read_pddl_task(task, fields, *planning), planning->mapping);
-    if (!planned.ok) {
-      throw LiveError("task", fmt::format("task {} cannot be planned ({}): {}", task.id,
-                                          to_string(planned.failure), planned.error));
-    }
-    spdlog::info("task {}: {} steps planned in {:.3f}s", task.id, planned.plan.size(),
-                 planned.planning_seconds);
-    task.graph = planned.graph;
-    return task;
-  };
-}
-
 }  // namespace
 
 Json command_json(const Command& c) {
@@ -88,6 +69,8 @@ Json command_json(const Command& c) {
     case CommandKind::kCancel:
     case CommandKind::kUnassignable:
     case CommandKind::kDeadlineMissed:
+    case CommandKind::kReplanned:
+    case CommandKind::kTaskFailed:
       j["reason"] = c.reason;
       break;
     case CommandKind::kTaskDone:
@@ -96,17 +79,30 @@ Json command_json(const Command& c) {
   return j;
 }
 
-LiveSession::LiveSession(Fleet fleet, const LiveOptions& options)
-    : map_(fleet.scenario.map),
-      places_(std::move(fleet.places)),
-      dispatcher_(fleet.scenario, options) {
-  if (fleet.planning) plan_task_ = pddl_task_planner(fleet.planning);
+LiveSession::LiveSession(Fleet fleet, LiveOptions options)
+    : map_(fleet.scenario.map), places_(std::move(fleet.places)), planning_(fleet.planning) {
+  if (planning_) {
+    // The file's PDDL tasks are planned ahead (a chain through the predicted world, as in a
+    // simulation), and every PDDL task is given its plan at its release: from the world as it
+    // is then, when it is a goal (decompose/release_planner.h).
+    ReleasePlanner::Options planning;
+    planning.threads = planning_->planner_threads;
+    planning.world = planning_->world();  // planning latency: none (planning takes wall time)
+    planning.keep_world = true;
+    planner_ = std::make_unique<ReleasePlanner>(fleet.scenario, planning_->requests,
+                                                planning_->mapping, planning);
+    options.task_source = planner_->source();
+    options.replan = planner_->replanner();
+  }
+  dispatcher_ = std::make_unique<LiveDispatcher>(fleet.scenario, options);
 }
+
+LiveSession::~LiveSession() = default;
 
 std::string LiveSession::error_reply(const std::string& field, const std::string& message,
                                      int column) const {
   Json j;
-  j["time"] = dispatcher_.now();
+  j["time"] = dispatcher_->now();
   j["command"] = "error";
   j["line"] = line_number_;
   if (column > 0) j["column"] = column;
@@ -148,17 +144,16 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
     out.push_back(error_reply(field, text, e.where().column));
   }
   // Whatever the inputs so far made happen goes out, also after an error in a later field.
-  for (const Command& c : dispatcher_.take_commands()) out.push_back(dump_line(command_json(c)));
+  for (const Command& c : dispatcher_->take_commands()) out.push_back(dump_line(command_json(c)));
   return out;
 }
 
 void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
-  (void)out;
   const std::string event = root.require("event").text();
   std::optional<double> time;
   if (auto t = root.find("time")) time = t->number();
   const auto advance = [&] {
-    if (time) dispatcher_.advance_to(*time);
+    if (time) dispatcher_->advance_to(*time);
   };
   const PlaceBook places{&map_, places_};
   if (event == "tick") {
@@ -167,48 +162,66 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
     advance();
   } else if (event == "task") {
     root.expect_keys({"event", "time", "task"});
-    const YamlField field = root.require("task");
-    Task task;
-    if (field.is_map() && !field.find("actions") && plan_task_) {
-      task = plan_task_(field, places);
-    } else {
-      task = read_task(field, places, 0);
-    }
-    advance();
-    dispatcher_.release_task(std::move(task));
+    release(root.require("task"), places, advance);
   } else if (event == "arrived") {
     root.expect_keys({"event", "time", "robot", "task", "action"});
     const std::string robot = root.require("robot").text();
     advance();
-    dispatcher_.arrived(robot);
+    dispatcher_->arrived(robot);
   } else if (event == "finished") {
     root.expect_keys({"event", "time", "robot", "task", "action"});
     const std::string robot = root.require("robot").text();
     advance();
-    dispatcher_.finished(robot, optional_text(root, "task"), optional_text(root, "action"));
+    dispatcher_->finished(robot, optional_text(root, "task"), optional_text(root, "action"));
   } else if (event == "failed") {
-    root.expect_keys({"event", "time", "robot", "task", "action", "reason"});
+    root.expect_keys({"event", "time", "robot", "task", "action", "reason", "observed"});
     const std::string robot = root.require("robot").text();
+    const std::string task = optional_text(root, "task"), action = optional_text(root, "action");
+    // What the robot saw (the tray is not where the plan said): in the world before the task
+    // is planned again.
+    std::vector<planner::GroundAtom> set, clear;
+    if (auto observed = root.find("observed")) {
+      world("observed");
+      observed->expect_keys({"set", "clear"});
+      if (auto f = observed->find("set")) set = facts_of(*f);
+      if (auto f = observed->find("clear")) clear = facts_of(*f);
+    }
     advance();
-    dispatcher_.failed(robot, optional_text(root, "reason"), optional_text(root, "task"),
-                       optional_text(root, "action"));
+    dispatcher_->check_report(robot, task, action);
+    if (planner_ && (!set.empty() || !clear.empty())) {
+      planner_->observe(dispatcher_->progress(), set, clear);
+    }
+    dispatcher_->failed(robot, optional_text(root, "reason"), task, action);
+  } else if (event == "observe") {
+    root.expect_keys({"event", "time", "set", "clear"});
+    ReleasePlanner& w = world("event");
+    std::vector<planner::GroundAtom> set, clear;
+    if (auto f = root.find("set")) set = facts_of(*f);
+    if (auto f = root.find("clear")) clear = facts_of(*f);
+    advance();
+    w.observe(dispatcher_->progress(), set, clear);
+  } else if (event == "world") {
+    root.expect_keys({"event", "time"});
+    world("event");
+    advance();
+    out->push_back(world_reply());
   } else if (event == "robot_joined") {
     root.expect_keys({"event", "time", "robot"});
     Robot robot = read_robot(root.require("robot"), places);
     advance();
-    dispatcher_.robot_joined(std::move(robot));
+    dispatcher_->robot_joined(std::move(robot));
   } else if (event == "robot_left") {
     root.expect_keys({"event", "time", "robot", "reason"});
     const std::string robot = root.require("robot").text();
     const std::string reason = optional_text(root, "reason");
     advance();
-    dispatcher_.robot_left(robot, reason.empty() ? "robot left" : reason);
+    dispatcher_->robot_left(robot, reason.empty() ? "robot left" : reason);
   } else if (event == "position") {
     root.expect_keys({"event", "time", "robot", "position"});
     const std::string robot = root.require("robot").text();
     const Location at = read_place(root.require("position"), places);
     advance();
-    dispatcher_.position(robot, at.point);
+    dispatcher_->position(robot, at.point);
   } else if (event == "end") {
     root.expect_keys({"event", "time"});
     advance();
@@ -216,15 +229,74 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
   } else {
     root.require("event").fail(
         "unknown event '" + event +
-        "' (tick, task, arrived, finished, failed, robot_joined, robot_left, position, end)");
+        "' (tick, task, arrived, finished, failed, robot_joined, robot_left, position, "
+        "observe, world, end)");
   }
 }
 
+void LiveSession::release(const YamlField& field, const PlaceBook& places,
+                          const std::function<void()>& advance) {
+  PddlTaskFields pddl;
+  Task task = read_task(field, places, 0, planning_ ? &pddl : nullptr);
+  if (dispatcher_->has_task(task.id)) {
+    field.require("id").fail("task " + task.id + " was released before");
+  }
+  if (!pddl.present()) {
+    advance();
+    dispatcher_->release_task(std::move(task));
+    return;
+  }
+  // A problem file or a goal: planned at its release in its own plan instance (a goal from the
+  // world as it is); a task that cannot be planned gets task_failed with the planner's reason.
+  TaskPlanRequest request = read_pddl_task(task, pddl, *planning_);
+  advance();
+  planner_->add_request(std::move(request));
+  dispatcher_->release_task(std::move(task), /*planned_at_release=*/true);
+}
+
+ReleasePlanner& LiveSession::world(const char* field) const {
+  if (!planner_ || !planner_->has_shared_world()) {
+    throw LiveError(field,
+                    "this session keeps no world: serve a planning scenario whose domain is "
+                    "classical (docs/world.md)");
+  }
+  return *planner_;
+}
+
+std::vector<planner::GroundAtom> LiveSession::facts_of(const YamlField& field) const {
+  std::vector<planner::GroundAtom> out;
+  for (const YamlField& item : field.items()) {
+    try {
+      out.push_back(world("event").parse_fact(item.text()));
+    } catch (const WorldError& e) {
+      item.fail(e.message());
+    }
+  }
+  return out;
+}
+
+std::string LiveSession::world_reply() const {
+  Json j;
+  j["time"] = dispatcher_->now();
+  j["command"] = "world";
+  j["facts"] = planner_->facts(dispatcher_->progress());
+  // The steps under way (held, travelling, executing): their effects are still to come.
+  Json steps = Json::array();
+  const Scenario& s = dispatcher_->scenario();
+  for (const auto& [t, a] : dispatcher_->progress().in_flight) {
+    const Action& action = dispatcher_->action(t, a);
+    if (action.step.empty()) continue;
+    steps.push_back({{"task", s.tasks[t].id}, {"action", action.name}, {"step", action.step}});
+  }
+  j["in_flight"] = std::move(steps);
+  return dump_line(j);
+}
+
 std::string LiveSession::summary() {
-  const SimulationResult result = dispatcher_.finish();
+  const SimulationResult result = dispatcher_->finish();
   const Metrics& m = result.metrics;
   Json j;
-  j["time"] = dispatcher_.now();
+  j["time"] = dispatcher_->now();
   j["command"] = "summary";
   j["policy"] = result.policy;
   j["tasks_done"] = m.tasks_done;
@@ -232,6 +304,9 @@ std::string LiveSession::summary() {
   j["total_wait"] = m.total_wait;
   j["total_travel"] = m.total_travel;
   j["total_busy"] = m.total_busy;
+  j["action_failures"] = m.action_failures;
+  j["replans"] = m.replans;
+  j["tasks_recovered"] = m.tasks_recovered;
   Json robots = Json::array();
   for (const RobotMetrics& r : m.robots) {
     robots.push_back({{"robot", r.robot},

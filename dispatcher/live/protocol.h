@@ -1,14 +1,20 @@
 // The JSON-lines protocol of `fleetplan serve` (the reference is docs/live.md).
 //
 // In: one JSON object per line, `"event"` says which: tick, task, arrived, finished, failed,
-// robot_joined, robot_left, position, end. Any event may carry `"time"` (minutes; the clock
-// moves there first). Out: one JSON object per line, `"command"` says which: assign, goto,
-// start, preempt, resume, cancel, unassignable, task_done, deadline_missed - and the replies
-// error (a line that cannot be applied, naming the field) and summary (at the end).
+// robot_joined, robot_left, position, observe, world, end. Any event may carry `"time"`
+// (minutes; the clock moves there first). Out: one JSON object per line, `"command"` says
+// which: assign, goto, start, preempt, resume, cancel, unassignable, task_done,
+// deadline_missed, replanned, task_failed - and the replies error (a line that cannot be
+// applied, naming the field), world (the facts, to a `world` query) and summary (at the end).
+//
+// With a planning scenario the session keeps its world (docs/world.md): tasks given as a goal
+// are planned at their release from the world as it is (steps done, observations, the steps in
+// flight), a failed action's task is planned again from it, and `observe` sets or clears facts.
 // A bad line never stops the session: it gets an error reply and the next line is read.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -17,19 +23,21 @@
 #include "dispatcher/io/yaml_field.h"
 #include "dispatcher/live/fleet_reader.h"
 #include "dispatcher/live/live_dispatcher.h"
+#include "planner/lifted_task.h"
+
+namespace fleetplan::dispatcher {
+class ReleasePlanner;
+}
 
 namespace fleetplan::dispatcher {
 
 nlohmann::ordered_json command_json(const Command& command);
 
-// A task event whose task has no `actions` but a PDDL problem or goal goes to this hook
-// (fleetplan serve installs one once per-task planning exists); it returns the task with its
-// action graph or throws an InputError (ScenarioError naming the field, or the planner's).
-using TaskPlannerHook = std::function<Task(const YamlField& task, const PlaceBook& places)>;
-
 class LiveSession {
  public:
-  LiveSession(Fleet fleet, const LiveOptions& options);
+  // Throws planner::InputError when a planning scenario's world does not parse or check.
+  LiveSession(Fleet fleet, LiveOptions options);
+  ~LiveSession();
 
   // One input line -> the lines to write (commands, or one error reply). Blank lines and lines
   // starting with '#' are ignored. Never throws for bad input.
@@ -39,17 +47,22 @@ class LiveSession {
   // Ends the session.
   std::string summary();
 
-  void set_task_planner(TaskPlannerHook hook) { plan_task_ = std::move(hook); }
-  LiveDispatcher& dispatcher() { return dispatcher_; }
+  LiveDispatcher& dispatcher() { return *dispatcher_; }
 
  private:
   void apply(const YamlField& root, std::vector<std::string>* out);
+  void release(const YamlField& field, const PlaceBook& places, const std::function<void()>& advance);
+  // The facts of `field` (a list of ground atoms), each checked against the world.
+  std::vector<planner::GroundAtom> facts_of(const YamlField& field) const;
+  ReleasePlanner& world(const char* field) const;  // LiveError without a world
+  std::string world_reply() const;
   std::string error_reply(const std::string& field, const std::string& message, int column) const;
 
   Map map_;  // the fleet's map, owned here so that places stay valid
   std::map<std::string, Location> places_;
-  LiveDispatcher dispatcher_;
-  TaskPlannerHook plan_task_;
+  std::shared_ptr<const PlanningScenario> planning_;  // null: tasks list their actions
+  std::unique_ptr<ReleasePlanner> planner_;  // plans at release, keeps the world; before dispatcher_
+  std::unique_ptr<LiveDispatcher> dispatcher_;
   int line_number_ = 0;
   bool ended_ = false;
 };

@@ -338,6 +338,7 @@ void Engine::release(int t) {
   if (tasks_[t].from_source && !take_from_source(t, &delay, &detail)) {
     tasks_[t].released = true;  // reported, with no actions: it can never be done
     emit_task(EventKind::kTaskReleased, t, tasks_[t].reason);
+    emit_task(EventKind::kTaskFailed, t, tasks_[t].reason);
     return;
   }
   TaskRun& task = tasks_[t];

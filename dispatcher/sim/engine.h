@@ -187,7 +187,9 @@ class Engine {
   double now() const { return now_; }
   // Moves the clock forward (never back) and releases the queued tasks due by then.
   void advance_to(double time);
-  int add_task(Task task);     // released now; returns its index
+  // Released now; returns its index. `from_source`: its graph comes from the task source at
+  // the release (plan at release, live mode), like a scenario task's.
+  int add_task(Task task, bool from_source = false);
   int add_robot(Robot robot);  // joins, or rejoins under a name that left; returns its index
   void remove_robot(int robot, const std::string& reason);  // its actions go back on offer
   void report_arrival(int robot);
@@ -202,7 +204,14 @@ class Engine {
     return actions_[tasks_[task].actions[index]];
   }
   const ActionState& action_state(int id) const { return actions_[id]; }
+  // Task `task`'s actions so far: its graph's, then those of the plans made again.
+  int action_count(int task) const {
+    return task < static_cast<int>(tasks_.size()) ? static_cast<int>(tasks_[task].actions.size())
+                                                  : 0;
+  }
   SimulationResult finish_run();  // outcomes and metrics so far
+  // The steps done and in flight (what a task source and a replanner see).
+  RunProgress progress() const;
 
  private:
   // engine.cc
@@ -217,7 +226,6 @@ class Engine {
                             std::vector<std::pair<int, std::string>>& out) const;  // its actions go on offer (at release, or after a planning latency)
   // Plan at release: the task's graph from options_.task_source, indexed; false if not planned.
   bool take_from_source(int task, double* delay, std::string* detail);
-  RunProgress progress() const;
   // Task::after: the task's actions wait for actions of earlier tasks (global ids linked).
   void link_dependencies(int task);
   void step_done_for(int task);  // execution.cc

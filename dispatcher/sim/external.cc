@@ -15,12 +15,17 @@ void Engine::advance_to(double time) {
   now_ = std::max(now_, time);
 }
 
-int Engine::add_task(Task task) {
+int Engine::add_task(Task task, bool from_source) {
   task.release = now_;
   scenario_.tasks.push_back(std::move(task));
   const int t = static_cast<int>(scenario_.tasks.size()) - 1;
-  index_task(t);
-  link_dependencies(t);
+  tasks_.resize(t + 1);
+  if (from_source && options_.task_source) {
+    tasks_[t].from_source = true;  // release() takes its graph from the source
+  } else {
+    index_task(t);
+    link_dependencies(t);
+  }
   release(t);
   settle(true);
   return t;

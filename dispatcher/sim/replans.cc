@@ -166,11 +166,13 @@ void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::s
   if (!given) {
     task.reason = "not planned again after " + why;
     emit_task(EventKind::kTaskReplanned, u, task.reason);
+    emit_task(EventKind::kTaskFailed, u, task.reason);
     return;
   }
   if (!given->planned) {
     task.reason = "cannot be achieved any more: " + given->reason + " (after " + why + ")";
     emit_task(EventKind::kTaskReplanned, u, task.reason);
+    emit_task(EventKind::kTaskFailed, u, task.reason);
     return;
   }
   replanned_graphs_.push_back(std::move(given->graph));

@@ -42,6 +42,8 @@ const char* to_string(EventKind kind) {
       return "action_failed";
     case EventKind::kTaskReplanned:
       return "task_replanned";
+    case EventKind::kTaskFailed:
+      return "task_failed";
   }
   return "?";
 }

@@ -29,6 +29,8 @@ enum class EventKind {
   kRobotLeft,           // a robot left the fleet (scenario `leave`, live robot_left)
   kActionFailed,        // an executing action failed (detail: why); its effects did not happen
   kTaskReplanned,       // a task's remaining goal planned again (detail: why, the new steps)
+  kTaskFailed,          // a task that can no longer be done (detail: why - not planned at its
+                        // release, or no plan for it any more after a failure)
 };
 const char* to_string(EventKind kind);
 

@@ -173,6 +173,46 @@ WorldStep World::resolve(const std::string& text) const {
   return out;
 }
 
+planner::GroundAtom World::parse_fact(const std::string& text) const {
+  planner::Plan plan;
+  try {
+    plan = planner::read_plan(text, "fact");  // "(name obj ...)", the shape of a plan step
+  } catch (const planner::InputError&) {
+    throw WorldError({}, "not a fact: '" + text + "' (expected a ground atom like (at tray ward-a))");
+  }
+  if (plan.steps.size() != 1) throw WorldError({}, "not one fact: '" + text + "'");
+  const planner::PlanStep& step = plan.steps[0];
+  const std::string shown = step.to_string();
+  planner::GroundAtom atom;
+  atom.predicate = task_.find_predicate(step.action);
+  if (atom.predicate < 0) throw WorldError({}, "fact " + shown + ": no predicate " + step.action);
+  const planner::Predicate& predicate = task_.predicates[atom.predicate];
+  if (predicate.is_derived) {
+    throw WorldError({}, "fact " + shown + ": " + predicate.name +
+                             " is derived (by the domain's axioms), not observed");
+  }
+  if (step.args.size() != predicate.parameters.size()) {
+    throw WorldError({}, fmt::format("fact {}: {} takes {} argument(s)", shown, predicate.name,
+                                     predicate.parameters.size()));
+  }
+  for (std::size_t k = 0; k < step.args.size(); ++k) {
+    const int o = task_.find_object(step.args[k]);
+    if (o < 0) throw WorldError({}, "fact " + shown + ": no object " + step.args[k]);
+    const planner::Variable& parameter = predicate.parameters[k];
+    if (!parameter.types.empty() && !task_.fits(o, parameter.types)) {
+      throw WorldError({}, fmt::format("fact {}: {} is not of the type of {}", shown,
+                                       step.args[k], parameter.name));
+    }
+    atom.args.push_back(o);
+  }
+  if (is_own(atom)) {
+    throw WorldError({}, "fact " + shown +
+                             ": names a placeholder robot (a task's own role, not a fact of "
+                             "the world)");
+  }
+  return atom;
+}
+
 Formula World::parse_goal(const std::string& goal) const {
   const std::string text = problem_text(task_.domain_name, objects_, "", goal);
   const planner::LiftedTask with_goal =

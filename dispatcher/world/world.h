@@ -102,6 +102,9 @@ class World {
 
   // "(pick arm_1 tray pharmacy)" in this world; throws WorldError.
   WorldStep resolve(const std::string& step) const;
+  // "(at tray ward-a)": a fact the world keeps (a basic predicate over objects of its types,
+  // no placeholder robot). Throws WorldError.
+  planner::GroundAtom parse_fact(const std::string& fact) const;
   // The goal (a PDDL goal over the world's objects) as a formula of task(). Throws
   // planner::InputError.
   planner::Formula parse_goal(const std::string& goal) const;

@@ -37,19 +37,25 @@ tasks:
   - {id: t0, release: 1, actions: [{name: go, capability: move, at: b, duration: 2}]}
 )";
 
-const fleetplan::dispatcher::Fleet& fleet(bool road_map) {
+// "#map" first: the road map; "#world": the hospital's planning scenario (its world, goal tasks,
+// observe, world, failed with observed facts); else the paper's experiment 1.
+const fleetplan::dispatcher::Fleet& fleet(std::string_view text) {
   static const fleetplan::dispatcher::Fleet exp1 = fleetplan::dispatcher::read_fleet_file(
       std::string(FLEETPLAN_SOURCE_DIR) + "/problems/live/paper-exp1-fleet.yaml");
   static const fleetplan::dispatcher::Fleet road =
       fleetplan::dispatcher::read_fleet(kRoadMapFleet, "fuzz-road-map.yaml");
-  return road_map ? road : exp1;
+  static const fleetplan::dispatcher::Fleet world = fleetplan::dispatcher::read_fleet_file(
+      std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/hospital-world.yaml");
+  if (text.substr(0, 4) == "#map") return road;
+  if (text.substr(0, 6) == "#world") return world;
+  return exp1;
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text = fleetplan::fuzz::as_text(data, size);
-  fleetplan::dispatcher::LiveSession session(fleet(text.substr(0, 4) == "#map"), {});
+  fleetplan::dispatcher::LiveSession session(fleet(text), {});
   std::size_t begin = 0;
   while (begin <= text.size() && !session.ended()) {
     std::size_t end = text.find('\n', begin);

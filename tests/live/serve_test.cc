@@ -91,6 +91,40 @@ TEST(ServeTest, GreedySendsTheOtherTurtleBot) {
   EXPECT_TRUE(emergency_to_turtlebot2);
 }
 
+// problems/live/hospital-session.jsonl: the hospital's world, live - tray-b is loaded where
+// tray-a left the tray (ward A); its load fails, the arm sees the tray back in the pharmacy,
+// and tray-b is planned again from there.
+TEST(ServeTest, TheHospitalIsServedFromItsWorldAndAFailedLoadIsPlannedAgain) {
+  const Served served = serve("hospital-session.jsonl", "'" + std::string(FLEETPLAN_SOURCE_DIR) +
+                                                            "/problems/e2e/hospital-world.yaml'");
+  EXPECT_EQ(served.exit_code, 0);
+  std::vector<std::string> tray_b_loads;
+  int replanned = 0, errors = 0;
+  std::vector<std::string> first_world;
+  for (const auto& j : served.lines) {
+    const std::string command = j["command"];
+    errors += command == "error";
+    if (command == "assign" && j["task"] == "tray-b" && j["capability"] == "pick") {
+      tray_b_loads.push_back(j["action"].get<std::string>() + "@" + j["place"].get<std::string>());
+    }
+    if (command == "replanned" && j["task"] == "tray-b") ++replanned;
+    if (command == "world" && first_world.empty()) {
+      first_world = j["facts"].get<std::vector<std::string>>();
+      EXPECT_FALSE(j["in_flight"].empty());  // tray-a's steps under way
+    }
+  }
+  EXPECT_EQ(errors, 0);
+  EXPECT_EQ(replanned, 1);
+  EXPECT_EQ(tray_b_loads, (std::vector<std::string>{"load@ward-a", "load@2@pharmacy"}));
+  EXPECT_EQ(first_world,
+            (std::vector<std::string>{"(item-at gauze pharmacy)", "(item-at tray pharmacy)"}));
+  ASSERT_FALSE(served.lines.empty());
+  const auto& summary = served.lines.back();
+  EXPECT_EQ(summary["tasks_done"], 3);
+  EXPECT_EQ(summary["replans"], 1);
+  EXPECT_EQ(summary["action_failures"], 1);
+}
+
 TEST(ServeTest, AnUnreadableFleetFileIsAnInputError) {
   const Served served = serve("paper-exp1-session.jsonl", "/nonexistent/fleet.yaml");
   EXPECT_EQ(served.exit_code, 2);
