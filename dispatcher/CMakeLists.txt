@@ -4,7 +4,7 @@
 add_library(fleetplan_dispatcher INTERFACE)
 add_library(fleetplan::dispatcher ALIAS fleetplan_dispatcher)
 
-foreach(module IN ITEMS model io policies sim world report decompose live)
+foreach(module IN ITEMS model io policies sim world report decompose pipeline live)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

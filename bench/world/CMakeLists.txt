@@ -3,7 +3,7 @@
 add_library(fleetplan_world_workload world_workload.cc)
 target_include_directories(fleetplan_world_workload PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fleetplan_world_workload
-  PUBLIC fleetplan_world fleetplan_decompose fleetplan_io fleetplan_sim
+  PUBLIC fleetplan_world fleetplan_pipeline fleetplan_decompose fleetplan_io fleetplan_sim
   PRIVATE fleetplan_warnings fmt::fmt)
 
 add_executable(bench_world bench_world.cc)

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "dispatcher/decompose/release_planner.h"
+#include "dispatcher/pipeline/release_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/sim/simulator.h"
 #include "dispatcher/world/execution_check.h"
@@ -105,7 +105,7 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
   using namespace dispatcher;
   const PlanningScenario input = read_planning_scenario(text, file_name);
   ReleasePlanner planner(input.scenario, input.requests, input.mapping,
-                         {threads, input.latency, input.world()});
+                         {threads, input.latency, world_of(input)});
   WorldOutcome out;
   std::vector<SimulationResult> results;
   for (const std::string& policy : policy_names()) {

@@ -1,5 +1,5 @@
 // fleetplan run SCENARIO: plan each task given as PDDL in its own plan instance when the
-// simulation releases it (decompose/release_planner.h: every task is submitted to a thread pool
+// simulation releases it (pipeline/release_planner.h: every task is submitted to a thread pool
 // ahead, in release order, and the simulation waits at a release for that task's plan only),
 // turn each plan into the task's action graph, and dispatch - under one policy, or all of them
 // side by side as `compare` does, every policy reusing the same plans. Prints the planning time
@@ -16,7 +16,7 @@
 #include <chrono>
 #include "dispatcher/app/command.h"
 
-#include "dispatcher/decompose/release_planner.h"
+#include "dispatcher/pipeline/release_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/report/comparison.h"
@@ -240,7 +240,7 @@ int run_run(const CommandArgs& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
   dispatcher::ReleasePlanner planner(
       input.scenario, input.requests, input.mapping,
-      {threads >= 0 ? threads : input.planner_threads, input.latency, input.world()});
+      {threads >= 0 ? threads : input.planner_threads, input.latency, world_of(input)});
   // Every policy runs on the same plans: each task is planned once, when first released.
   std::vector<dispatcher::SimulationResult> runs;
   for (const std::string& p : policies) {

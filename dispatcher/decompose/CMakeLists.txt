@@ -3,9 +3,6 @@ add_library(fleetplan_decompose
   action_graph_builder.cc
   lifted_types.cc
   deorder.cc
-  placeholders.cc
-  plan_scenario.cc
-  release_planner.cc
   task_plan_pool.cc
   task_planner.cc
   temporal_graph_builder.cc
@@ -21,6 +18,4 @@ foreach(lib IN ITEMS fleetplan_pddl fleetplan_ground fleetplan_search fleetplan_
     target_link_libraries(fleetplan_decompose PUBLIC ${lib})
   endif()
 endforeach()
-# release_planner.h gives the simulator's task source (plan at release).
-target_link_libraries(fleetplan_decompose PUBLIC fleetplan_sim fleetplan_world)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_decompose)

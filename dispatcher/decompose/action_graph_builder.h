@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dispatcher/decompose/decompose_mapping.h"
+#include "dispatcher/model/decompose_mapping.h"
 #include "dispatcher/model/task.h"
 #include "planner/errors.h"
 #include "planner/ground_task.h"

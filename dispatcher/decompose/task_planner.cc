@@ -92,22 +92,6 @@ void solve(const TaskPlanRequest& request, const DecomposeMapping& mapping, Plan
 
 }  // namespace
 
-const char* to_string(PlanFailure failure) {
-  switch (failure) {
-    case PlanFailure::kNone:
-      return "none";
-    case PlanFailure::kInputError:
-      return "input error";
-    case PlanFailure::kUnsolvable:
-      return "unsolvable";
-    case PlanFailure::kLimit:
-      return "limit reached";
-    case PlanFailure::kInternal:
-      return "internal error";
-  }
-  return "?";
-}
-
 PlannedTask plan_task(const TaskPlanRequest& request, const DecomposeMapping& mapping) {
   PlannedTask out;
   out.task_id = request.task_id;
@@ -139,21 +123,6 @@ PlannedTask plan_task(const TaskPlanRequest& request, const DecomposeMapping& ma
     spdlog::warn("task {}: not planned ({}): {}", out.task_id, to_string(out.failure), out.error);
   }
   return out;
-}
-
-std::string make_problem_text(const std::string& domain_name, const std::string& problem_name,
-                              const std::string& objects, const std::string& init,
-                              const std::string& goal) {
-  return fmt::format(
-      "(define (problem {})\n  (:domain {})\n  (:objects {})\n  (:init {})\n"
-      "  (:goal {}))\n",
-      problem_name, domain_name, objects, init, goal);
-}
-
-std::string problem_name(const std::string& task_id) {
-  std::string name = "task-";
-  for (unsigned char c : task_id) name += std::isalnum(c) ? static_cast<char>(c) : '-';
-  return name;
 }
 
 }  // namespace fleetplan::dispatcher

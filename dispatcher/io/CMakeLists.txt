@@ -3,6 +3,7 @@
 add_library(fleetplan_io
   event_reader.cc
   pddl_reader.cc
+  placeholders.cc
   scenario_reader.cc
   scenario_time.cc
   task_reader.cc
@@ -15,10 +16,12 @@ target_link_libraries(fleetplan_io
 if(TARGET fleetplan_model)
   target_link_libraries(fleetplan_io PUBLIC fleetplan_model)
 endif()
-# PDDL tasks: the domain is parsed while reading, and the requests are decompose/'s.
-# (fleetplan_decompose is defined after this folder; CMake resolves the name at generation.)
-target_link_libraries(fleetplan_io PUBLIC fleetplan_decompose)
-if(TARGET fleetplan_pddl)
-  target_link_libraries(fleetplan_io PUBLIC fleetplan_pddl)
-endif()
+# PDDL tasks: the domain is parsed while reading (the requests are model/task_plan.h's; the
+# plan instances, decompose/, are not this folder's business).
+# The planner's configuration names check pddl.planner.search.
+foreach(lib IN ITEMS fleetplan_pddl fleetplan_search)
+  if(TARGET ${lib})
+    target_link_libraries(fleetplan_io PUBLIC ${lib})
+  endif()
+endforeach()
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_io)

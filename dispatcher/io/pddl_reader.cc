@@ -324,16 +324,6 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
   for (const auto& [name, location] : places.named) out.mapping.places[lower(name)] = location;
 }
 
-WorldDescription PlanningScenario::world() const {
-  WorldDescription out;
-  out.domain_file = domain_file;
-  out.domain = domain;
-  out.objects = world_objects;
-  out.init = world_init;
-  for (const Placeholder& p : placeholders.robots) out.placeholders.push_back(p.name);
-  return out;
-}
-
 TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
                                const PlanningScenario& planning) {
   TaskPlanRequest request;

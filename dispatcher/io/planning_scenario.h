@@ -12,11 +12,10 @@
 #include <string_view>
 #include <vector>
 
-#include "dispatcher/decompose/decompose_mapping.h"
-#include "dispatcher/decompose/placeholders.h"
-#include "dispatcher/decompose/release_planner.h"
-#include "dispatcher/decompose/task_planner.h"
+#include "dispatcher/io/placeholders.h"
+#include "dispatcher/model/decompose_mapping.h"
 #include "dispatcher/model/scenario.h"
+#include "dispatcher/model/task_plan.h"
 
 namespace fleetplan::dispatcher {
 
@@ -41,9 +40,6 @@ struct PlanningScenario {
   PlaceholderSet placeholders;  // generated from the fleet's robot types and pddl.placeholders
   // One per PDDL task, in release order (the order of scenario.tasks).
   std::vector<TaskPlanRequest> requests;
-
-  // The world the goal tasks share (docs/world.md).
-  WorldDescription world() const;
 };
 
 // Throws planner::FileError when the file cannot be read, ScenarioError when it is invalid.

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/io/yaml_field.h"
 #include "dispatcher/model/road_map.h"
 #include "dispatcher/model/robot.h"
 #include "dispatcher/model/scenario.h"
 #include "dispatcher/model/task.h"
+#include "dispatcher/model/task_plan.h"
 
 namespace fleetplan::dispatcher {
 

@@ -6,7 +6,7 @@ add_library(fleetplan_live
   protocol.cc
 )
 target_link_libraries(fleetplan_live
-  PUBLIC fleetplan_sim fleetplan_io fleetplan_decompose fleetplan_model
+  PUBLIC fleetplan_sim fleetplan_io fleetplan_pipeline fleetplan_model
          nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
   PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_live)

@@ -76,7 +76,7 @@ struct LiveOptions {
   // Plan at release and after failures, as in the simulator (sim/simulator.h): the fleet's
   // tasks and those released with planned_at_release get their graphs from the source; a failed
   // action's task is planned again by the replanner. LiveSession sets both for a planning
-  // scenario (decompose/release_planner.h).
+  // scenario (pipeline/release_planner.h).
   TaskSource task_source;
   TaskReplanner replan;
 };

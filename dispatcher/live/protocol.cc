@@ -7,7 +7,7 @@
 #include <optional>
 #include <regex>
 
-#include "dispatcher/decompose/release_planner.h"
+#include "dispatcher/pipeline/release_planner.h"
 #include "dispatcher/io/scenario_error.h"
 
 namespace fleetplan::dispatcher {
@@ -84,10 +84,10 @@ LiveSession::LiveSession(Fleet fleet, LiveOptions options)
   if (planning_) {
     // The file's PDDL tasks are planned ahead (a chain through the predicted world, as in a
     // simulation), and every PDDL task is given its plan at its release: from the world as it
-    // is then, when it is a goal (decompose/release_planner.h).
+    // is then, when it is a goal (pipeline/release_planner.h).
     ReleasePlanner::Options planning;
     planning.threads = planning_->planner_threads;
-    planning.world = planning_->world();  // planning latency: none (planning takes wall time)
+    planning.world = world_of(*planning_);  // planning latency: none (planning takes wall time)
     planning.keep_world = true;
     planner_ = std::make_unique<ReleasePlanner>(fleet.scenario, planning_->requests,
                                                 planning_->mapping, planning);

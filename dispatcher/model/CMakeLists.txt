@@ -1,13 +1,15 @@
 # dispatcher/model: geometry, road map (Boost.Graph shortest paths), robots, tasks and their
-# action graphs (Boost.Graph), scenarios.
+# action graphs (Boost.Graph), scenarios; the vocabulary of tasks given as PDDL (task_plan.h:
+# a plan instance's request and result, the mapping of plan steps to actions).
 add_library(fleetplan_model
   geometry.cc
   road_map.cc
   robot.cc
   task.cc
+  task_plan.cc
 )
 target_include_directories(fleetplan_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(fleetplan_model
-  PUBLIC Eigen3::Eigen Boost::headers spdlog::spdlog
+  PUBLIC Eigen3::Eigen Boost::headers spdlog::spdlog fmt::fmt fleetplan_planner_core
   PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_model)

@@ -218,10 +218,10 @@ void Engine::settle(bool trigger) {
 
 bool Engine::take_from_source(int t, double* delay, std::string* detail) {
   tasks_[t].from_source = false;
-  std::optional<ReleasedTask> given =
+  std::optional<PlannedTask> given =
       options_.task_source(t, scenario_.tasks[t], now_, progress());
-  if (given && !given->planned) {
-    tasks_[t].reason = "not planned: " + given->reason;
+  if (given && !given->ok) {
+    tasks_[t].reason = "not planned: " + given->reason();
     return false;
   }
   if (given) {

@@ -237,7 +237,7 @@ class Engine {
   void fail_action(int robot, const std::string& reason);
   void replan_task(int task, const std::string& why);
   void retire(int action, const std::string& reason);
-  void install_plan(int task, std::optional<ReleasedTask> given, const std::string& why);
+  void install_plan(int task, std::optional<PlannedTask> given, const std::string& why);
   void link_new_dependencies(int task, const std::vector<TaskDependency>& after, int first_index);
   void arrive(int robot);
   void finish(int robot);
@@ -328,7 +328,7 @@ class Engine {
   std::vector<std::pair<int, int>> done_steps_;  // (task, action) in the order they finished
   std::deque<ActionGraph> replanned_graphs_;     // the graphs of plans made again (stable)
   std::mt19937_64 failure_rng_;                  // Scenario::failure_probability draws
-  std::optional<ReleasedTask> probe_;            // replan_task: the failed task's new plan
+  std::optional<PlannedTask> probe_;            // replan_task: the failed task's new plan
   std::uint64_t seq_ = 0;
   std::priority_queue<QueuedEvent, std::vector<QueuedEvent>, std::greater<>> queue_;
   std::vector<ActionState> actions_;

@@ -131,7 +131,7 @@ void Engine::replan_task(int t, const std::string& why) {
   std::stable_sort(by_release.begin(), by_release.end(),
                    [](const auto& a, const auto& b) { return a.second < b.second; });
   for (const auto& [u, release] : by_release) {
-    std::optional<ReleasedTask> given;
+    std::optional<PlannedTask> given;
     if (u == t) {
       given = std::move(probe_);  // planned above, from the same world: nothing finished since
     } else {
@@ -161,7 +161,7 @@ void Engine::retire(int id, const std::string& reason) {
 }
 
 // The plan made again for task u joins it and goes on offer (like a release).
-void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::string& why) {
+void Engine::install_plan(int u, std::optional<PlannedTask> given, const std::string& why) {
   TaskRun& task = tasks_[u];
   if (!given) {
     task.reason = "not planned again after " + why;
@@ -169,8 +169,8 @@ void Engine::install_plan(int u, std::optional<ReleasedTask> given, const std::s
     emit_task(EventKind::kTaskFailed, u, task.reason);
     return;
   }
-  if (!given->planned) {
-    task.reason = "cannot be achieved any more: " + given->reason + " (after " + why + ")";
+  if (!given->ok) {
+    task.reason = "cannot be achieved any more: " + given->reason() + " (after " + why + ")";
     emit_task(EventKind::kTaskReplanned, u, task.reason);
     emit_task(EventKind::kTaskFailed, u, task.reason);
     return;

@@ -60,20 +60,12 @@
 #include <vector>
 
 #include "dispatcher/model/scenario.h"
+#include "dispatcher/model/task_plan.h"
 #include "dispatcher/policies/timed_values.h"
 #include "dispatcher/sim/result.h"
 
 namespace fleetplan::dispatcher {
 
-// Plan at release: what a task source gives for a task when the simulation releases it.
-struct ReleasedTask {
-  bool planned = true;  // false: the task could not be planned (`reason`); it gets no actions
-  ActionGraph graph;    // its actions, replacing the scenario's (empty) graph
-  std::vector<TaskDependency> after;  // its actions' orderings on actions of earlier tasks
-  double delay = 0;     // simulated minutes from the release until its actions are offered
-  std::string reason;   // why not planned, e.g. "unsolvable: ..."
-  std::string detail;   // added to the task's release event, e.g. "planned in 0.003 s"
-};
 // What a task source sees of the run when it is asked for a task (plan from the world as it is,
 // docs/world.md): steps as (task index, action index).
 struct RunProgress {
@@ -84,19 +76,22 @@ struct RunProgress {
 };
 // Called once per run for each task, at its release, in release order, with the simulated time
 // and the run's progress (and at the end of the run for a task the run never released, so that
-// its actions are reported); it may block, e.g. until the task is planned. nullopt: the task
-// keeps the scenario's graph.
-using TaskSource = std::function<std::optional<ReleasedTask>(int index, const Task& task,
-                                                             double now,
-                                                             const RunProgress& progress)>;
+// its actions are reported); it may block, e.g. until the task is planned. It gives the task's
+// plan (model/task_plan.h): its graph, replacing the scenario's (empty) one, its orderings on
+// earlier tasks' actions (`after`) and its planning latency (`delay`); or, not ok, why it
+// could not be planned (reason()): the task gets no actions. nullopt: the task keeps the
+// scenario's graph.
+using TaskSource = std::function<std::optional<PlannedTask>(int index, const Task& task,
+                                                            double now,
+                                                            const RunProgress& progress)>;
 
 // Planning again after a failure (docs/world.md): called when an action of task `index` fails,
 // or when a step its plan counted on was planned away, with the run's progress (the task's
 // steps not started left out: they are to be replaced). nullopt: the task is not planned again
-// (the failed action is offered again, to be started afresh); planned == false: the task can
-// no longer be achieved (`reason`). The graph's action names must not repeat the task's earlier
+// (the failed action is offered again, to be started afresh); not ok: the task can no longer
+// be achieved (reason()). The graph's action names must not repeat the task's earlier
 // ones; `after` indexes the new graph.
-using TaskReplanner = std::function<std::optional<ReleasedTask>(
+using TaskReplanner = std::function<std::optional<PlannedTask>(
     int index, const Task& task, double now, const RunProgress& progress)>;
 
 struct SimulationOptions {

@@ -2,11 +2,8 @@ fleetplan_add_test(test_deorder
   SOURCES deorder_test.cc
   LIBS fleetplan_decompose)
 fleetplan_add_test(decompose_test
-  SOURCES golden_plans_test.cc planning_scenario_test.cc task_planner_test.cc
+  SOURCES golden_plans_test.cc task_planner_test.cc
   LIBS fleetplan_decompose fleetplan_io fleetplan_validate fleetplan_pddl)
-fleetplan_add_test(decompose_release_test
-  SOURCES release_planning_test.cc placeholders_test.cc placeholder_reader_test.cc
-  LIBS fleetplan_decompose fleetplan_io fleetplan_sim fleetplan_pddl)
 fleetplan_add_test(decompose_temporal_test
   SOURCES temporal_graph_test.cc
   LIBS fleetplan_decompose fleetplan_temporal)

@@ -1,11 +1,10 @@
-// Plan instances (task_planner.h), their pool and plan_scenario: the graph a plan becomes
+// Plan instances (task_planner.h) and their pool: the graph a plan becomes
 // (capability, location, duration, binding groups), failures reported with their reason while
 // the other tasks carry on, and concurrent planning giving the sequential results.
 #include <gtest/gtest.h>
 
 #include <future>
 
-#include "dispatcher/decompose/plan_scenario.h"
 #include "dispatcher/decompose/task_plan_pool.h"
 #include "dispatcher/decompose/task_planner.h"
 
@@ -174,35 +173,6 @@ TEST(TaskPlanPoolTest, ConcurrentInstancesGiveTheSequentialResults) {
     EXPECT_EQ(t.plan, sequential[i].plan);
     EXPECT_EQ(t.graph.edges, sequential[i].graph.edges);
   }
-}
-
-TEST(PlanScenarioTest, UnsolvableTaskIsDroppedAndTheRestCarriesOn) {
-  Scenario base;
-  base.name = "cell";
-  for (const char* id : {"a", "b", "c"}) {
-    Task task;
-    task.id = id;
-    base.tasks.push_back(task);
-  }
-  const std::vector<TaskPlanRequest> requests = {
-      request("a", "(part-at bolt store)"),
-      request("b", "(and (part-at bolt store) (part-at bolt home) (on bolt cart_1))"),
-      request("c", "(on bolt cart_1)")};
-  const PlannedScenario planned = plan_scenario(base, requests, cell_mapping(), 2);
-  ASSERT_EQ(planned.tasks.size(), 3u);
-  EXPECT_TRUE(planned.tasks[0].ok);
-  EXPECT_FALSE(planned.tasks[1].ok);
-  EXPECT_EQ(planned.tasks[1].failure, PlanFailure::kUnsolvable);
-  EXPECT_TRUE(planned.tasks[2].ok);
-  EXPECT_EQ(planned.failed(), 1);
-  ASSERT_EQ(planned.scenario.tasks.size(), 2u);
-  EXPECT_EQ(planned.scenario.tasks[0].id, "a");
-  EXPECT_EQ(planned.scenario.tasks[0].graph.actions.size(), 4u);
-  EXPECT_EQ(planned.scenario.tasks[1].id, "c");
-  EXPECT_EQ(planned.scenario.tasks[1].graph.actions.size(), 2u);
-
-  EXPECT_THROW(plan_scenario(base, {request("zz", "(on bolt cart_1)")}, cell_mapping(), 1),
-               std::invalid_argument);
 }
 
 }  // namespace

@@ -136,11 +136,11 @@ TEST(ActionFailureTest, ATaskThatCanNoLongerBeAchievedIsReported) {
   Scenario scenario = failing_scenario();
   scenario.tasks.push_back(testing::task("b", 0, {act("other", "move", 0, 0, 1)}));
   SimulationOptions options;
-  options.replan = [](int, const Task& task, double, const RunProgress&) -> std::optional<ReleasedTask> {
+  options.replan = [](int, const Task& task, double, const RunProgress&) -> std::optional<PlannedTask> {
     if (task.id != "a") return std::nullopt;
-    ReleasedTask out;
-    out.planned = false;
-    out.reason = "unsolvable: the can is gone";
+    PlannedTask out;
+    out.failure = PlanFailure::kUnsolvable;
+    out.error = "the can is gone";
     return out;
   };
   const SimulationResult result = simulate(scenario, options);

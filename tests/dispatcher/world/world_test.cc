@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dispatcher/decompose/release_planner.h"
+#include "dispatcher/pipeline/release_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/sim/simulator.h"
 #include "dispatcher/world/execution_check.h"
@@ -100,7 +100,7 @@ TEST(WorldTest, AccessSetsOrderOnlyStepsThatShareFacts) {
 TEST(WorldTest, ALaterTaskIsPlannedFromTheWorldTheEarlierOneLeaves) {
   const PlanningScenario input = read_planning_scenario_file(kHospital);
   ReleasePlanner planner(input.scenario, input.requests, input.mapping,
-                         {1, input.latency, input.world()});
+                         {1, input.latency, world_of(input)});
   ASSERT_TRUE(planner.has_world());
   std::vector<SimulationResult> runs;
   for (const std::string& policy : policy_names()) {
@@ -146,7 +146,7 @@ TEST(WorldTest, TheExecutionCheckCatchesAPlanMadeForAWorldThatNoLongerExists) {
   options.task_source = stale.source();
   const SimulationResult run = simulate(input.scenario, options);
   ReleasePlanner with_world(input.scenario, input.requests, input.mapping,
-                            {1, input.latency, input.world()});
+                            {1, input.latency, world_of(input)});
   const ExecutionReport check = check_execution(stale.planned_scenario(input.scenario),
                                                 with_world.world_tasks(input.scenario), run);
   ASSERT_FALSE(check.ok());
@@ -162,14 +162,14 @@ TEST(WorldTest, TheExecutionCheckCatchesAPlanMadeForAWorldThatNoLongerExists) {
 TEST(WorldTest, AGoalTaskIsPlannedAgainWhenTheWorldIsNotThePredictedOne) {
   const PlanningScenario input = read_planning_scenario_file(kHospital);
   ReleasePlanner planner(input.scenario, input.requests, input.mapping,
-                         {1, input.latency, input.world()});
+                         {1, input.latency, world_of(input)});
   TaskSource source = planner.source();
   RunProgress progress;
-  const std::optional<ReleasedTask> a = source(0, input.scenario.tasks[0], 0, progress);
-  ASSERT_TRUE(a && a->planned);
+  const std::optional<PlannedTask> a = source(0, input.scenario.tasks[0], 0, progress);
+  ASSERT_TRUE(a && a->ok);
   // tray-a's steps vanished (neither done nor in flight): the tray is still at the pharmacy.
-  const std::optional<ReleasedTask> b = source(1, input.scenario.tasks[1], 3, progress);
-  ASSERT_TRUE(b && b->planned);
+  const std::optional<PlannedTask> b = source(1, input.scenario.tasks[1], 3, progress);
+  ASSERT_TRUE(b && b->ok);
   EXPECT_EQ(planner.replanned(), 1);
   EXPECT_NE(b->detail.find("planned again"), std::string::npos) << b->detail;
   std::vector<std::string> steps;
@@ -187,7 +187,7 @@ TEST(WorldTest, AFailedStepIsReplannedFromTheWorldAndSoAreTheTasksThatCountedOnI
       read_planning_scenario_file(kSource + "/problems/e2e/hospital-failure.yaml");
   ASSERT_EQ(input.scenario.action_failures.size(), 1u);
   ReleasePlanner planner(input.scenario, input.requests, input.mapping,
-                         {1, input.latency, input.world()});
+                         {1, input.latency, world_of(input)});
   std::vector<SimulationResult> runs;
   for (const std::string& policy : policy_names()) {
     SimulationOptions options;

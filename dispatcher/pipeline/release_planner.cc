@@ -1,4 +1,4 @@
-#include "dispatcher/decompose/release_planner.h"
+#include "dispatcher/pipeline/release_planner.h"
 
 #include <fmt/format.h>
 
@@ -10,28 +10,14 @@
 
 namespace fleetplan::dispatcher {
 
-double PlanningLatency::delay(const PlannedTask& task) const {
-  switch (kind) {
-    case Kind::kNone:
-      return 0;
-    case Kind::kFixed:
-      return minutes;
-    case Kind::kMeasured:
-      return task.planning_seconds * scale / 60.0;
-  }
-  return 0;
-}
-
-std::string PlanningLatency::describe() const {
-  switch (kind) {
-    case Kind::kNone:
-      return "none";
-    case Kind::kFixed:
-      return fmt::format("{} min", minutes);
-    case Kind::kMeasured:
-      return fmt::format("measured x{}", scale);
-  }
-  return "?";
+WorldDescription world_of(const PlanningScenario& scenario) {
+  WorldDescription out;
+  out.domain_file = scenario.domain_file;
+  out.domain = scenario.domain;
+  out.objects = scenario.world_objects;
+  out.init = scenario.world_init;
+  for (const Placeholder& p : scenario.placeholders.robots) out.placeholders.push_back(p.name);
+  return out;
 }
 
 ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanRequest> requests,
@@ -146,7 +132,7 @@ TaskSource ReleasePlanner::source() {
   runs_.emplace_back();
   run_worlds_.push_back(RunWorld{world_ ? world_->initial_state() : WorldState{}, 0});
   return [this, run](int index, const Task& task, double,
-                     const RunProgress& progress) -> std::optional<ReleasedTask> {
+                     const RunProgress& progress) -> std::optional<PlannedTask> {
     if (!request_of_.count(task.id)) return std::nullopt;
     return release(index, task, progress, run);
   };
@@ -155,7 +141,7 @@ TaskSource ReleasePlanner::source() {
 TaskReplanner ReleasePlanner::replanner() {
   const int run = static_cast<int>(runs_.size()) - 1;
   return [this, run](int index, const Task& task, double,
-                     const RunProgress& progress) -> std::optional<ReleasedTask> {
+                     const RunProgress& progress) -> std::optional<PlannedTask> {
     const auto it = request_of_.find(task.id);
     if (run < 0 || !world_ || it == request_of_.end() || !in_world_[it->second] ||
         !runs_[run].count(index)) {
@@ -165,7 +151,7 @@ TaskReplanner ReleasePlanner::replanner() {
   };
 }
 
-ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgress& progress,
+PlannedTask ReleasePlanner::replan(int index, const Task& task, const RunProgress& progress,
                                     int run) {
   const int i = request_of_.at(task.id);
   Given& given = runs_[run][index];
@@ -173,15 +159,9 @@ ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgre
   const auto t0 = std::chrono::steady_clock::now();
   const WorldState now = projection(progress, run);
   // Its placeholders go on as they are (the item one carries is still on it).
-  const PlannedTask planned =
+  PlannedTask out =
       pool_.submit(goal_request(requests_[i], *world_, world_->init_text(now, index))).get();
-  ReleasedTask out;
-  out.planned = planned.ok;
-  if (!planned.ok) {
-    out.reason = fmt::format("{}: {}", to_string(planned.failure), planned.error);
-    return out;
-  }
-  out.graph = planned.graph;
+  if (!out.ok) return out;
   for (Action& action : out.graph.actions) {
     action.name += fmt::format("@{}", plan);
     action.plan = plan;
@@ -201,7 +181,7 @@ ReleasedTask ReleasePlanner::replan(int index, const Task& task, const RunProgre
   return out;
 }
 
-ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgress& progress,
+PlannedTask ReleasePlanner::release(int index, const Task& task, const RunProgress& progress,
                                      int run) {
   const int i = request_of_.at(task.id);
   const auto t0 = std::chrono::steady_clock::now();
@@ -231,18 +211,15 @@ ReleasedTask ReleasePlanner::release(int index, const Task& task, const RunProgr
       detail = "planned again at its release: the world differs from the one predicted";
     }
   }
-  ReleasedTask out;
-  out.planned = planned.ok;
+  PlannedTask out = std::move(planned);
   out.detail = detail;
-  if (!planned.ok) {
-    out.reason = fmt::format("{}: {}", to_string(planned.failure), planned.error);
+  if (!out.ok) {
     Given none;  // the run gave it no actions
     none.task_id = task.id;
     runs_[run][index] = std::move(none);
     return out;
   }
-  out.graph = planned.graph;
-  out.delay = latency_.delay(planned);
+  out.delay = latency_.delay(out);
   if (in_world_[i]) {
     out.after = dependencies(task.id, index, out.graph, progress, run);
     // From the release (the plan ahead in hand) to the graph with its orderings.

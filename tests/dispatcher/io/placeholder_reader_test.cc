@@ -6,7 +6,7 @@
 #include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
-#include "scenario_error_at.h"
+#include "tests/dispatcher/io/scenario_error_at.h"
 
 namespace fleetplan::dispatcher {
 namespace {

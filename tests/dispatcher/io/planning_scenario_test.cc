@@ -9,7 +9,7 @@
 
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
-#include "scenario_error_at.h"
+#include "tests/dispatcher/io/scenario_error_at.h"
 #include "dispatcher/io/scenario_reader.h"
 
 namespace fleetplan::dispatcher {

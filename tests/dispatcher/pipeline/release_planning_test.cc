@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dispatcher/decompose/release_planner.h"
+#include "dispatcher/pipeline/release_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/sim/simulator.h"
 #include "tests/dispatcher/sim/builders.h"
@@ -40,13 +40,14 @@ const Event* release_event(const SimulationResult& result, const std::string& ta
 struct RecordingSource {
   std::vector<std::string> calls;
   std::vector<double> times;
-  TaskSource source(std::map<std::string, ReleasedTask> special = {}) {
+  TaskSource source(std::map<std::string, PlannedTask> special = {}) {
     return [this, special](int, const Task& task, double now,
-                           const RunProgress&) -> std::optional<ReleasedTask> {
+                           const RunProgress&) -> std::optional<PlannedTask> {
       calls.push_back(task.id);
       times.push_back(now);
       if (auto it = special.find(task.id); it != special.end()) return it->second;
-      ReleasedTask out;
+      PlannedTask out;
+      out.ok = true;
       out.graph.actions = {act("go", "move", 5, 0, 2)};
       return out;
     };
@@ -77,9 +78,9 @@ TEST(ReleasePlanningTest, SourceAskedAtEachReleaseInReleaseOrderOnce) {
 
 TEST(ReleasePlanningTest, TaskNotPlannedIsReportedAndTheRestCarriesOn) {
   RecordingSource recorder;
-  ReleasedTask failed;
-  failed.planned = false;
-  failed.reason = "unsolvable: no plan";
+  PlannedTask failed;
+  failed.failure = PlanFailure::kUnsolvable;
+  failed.error = "no plan";
   SimulationOptions options;
   options.task_source = recorder.source({{"b", failed}});
   const Scenario scenario = sourced_scenario();
@@ -103,7 +104,8 @@ TEST(ReleasePlanningTest, TaskNotPlannedIsReportedAndTheRestCarriesOn) {
 
 TEST(ReleasePlanningTest, LatencyShiftsTheOffer) {
   RecordingSource recorder;
-  ReleasedTask slow;
+  PlannedTask slow;
+  slow.ok = true;
   slow.graph.actions = {act("go", "move", 5, 0, 2)};
   slow.delay = 7.5;
   SimulationOptions options;
@@ -121,7 +123,7 @@ TEST(ReleasePlanningTest, LatencyShiftsTheOffer) {
   EXPECT_DOUBLE_EQ(result.tasks[1].first_start - result.tasks[1].release, 7.5);
 }
 
-TEST(ReleasePlanningTest, NeverReleasedTaskIsStillReported) {
+TEST(ReleasePlanningTest, NeverPlannedTaskIsStillReported) {
   RecordingSource recorder;
   SimulationOptions options;
   options.task_source = recorder.source();
@@ -141,9 +143,10 @@ TEST(ReleasePlanningTest, SourceMayLeaveTasksTheirGraphs) {
   scenario.tasks[0].graph.actions = {act("own", "move", 1, 0, 1)};
   SimulationOptions options;
   options.task_source = [](int, const Task& task, double,
-                            const RunProgress&) -> std::optional<ReleasedTask> {
+                            const RunProgress&) -> std::optional<PlannedTask> {
     if (task.id == "a") return std::nullopt;
-    ReleasedTask out;
+    PlannedTask out;
+    out.ok = true;
     out.graph.actions = {act("go", "move", 5, 0, 2)};
     return out;
   };

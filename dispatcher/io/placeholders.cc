@@ -1,4 +1,4 @@
-#include "dispatcher/decompose/placeholders.h"
+#include "dispatcher/io/placeholders.h"
 
 #include <fmt/format.h>
 

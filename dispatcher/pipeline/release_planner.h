@@ -31,6 +31,8 @@
 #include <vector>
 
 #include "dispatcher/decompose/task_plan_pool.h"
+#include "dispatcher/io/planning_scenario.h"
+#include "dispatcher/model/task_plan.h"
 #include "dispatcher/model/scenario.h"
 #include "dispatcher/sim/simulator.h"
 #include "dispatcher/world/execution_check.h"
@@ -38,15 +40,9 @@
 
 namespace fleetplan::dispatcher {
 
-struct PlanningLatency {
-  enum class Kind { kNone, kFixed, kMeasured };
-  Kind kind = Kind::kNone;
-  double minutes = 0;  // kFixed
-  double scale = 1;    // kMeasured: simulated seconds per wall second of planning
-  // Simulated minutes from the task's release until its actions are offered.
-  double delay(const PlannedTask& task) const;
-  std::string describe() const;  // "none", "2 min", "measured x1"
-};
+// The world a planning scenario's goal tasks share (docs/world.md): its domain, objects, init
+// and placeholders.
+WorldDescription world_of(const PlanningScenario& scenario);
 
 class ReleasePlanner {
  public:
@@ -139,8 +135,8 @@ class ReleasePlanner {
     WorldState state;
     std::size_t applied = 0;
   };
-  ReleasedTask replan(int index, const Task& task, const RunProgress& progress, int run);
-  ReleasedTask release(int index, const Task& task, const RunProgress& progress, int run);
+  PlannedTask replan(int index, const Task& task, const RunProgress& progress, int run);
+  PlannedTask release(int index, const Task& task, const RunProgress& progress, int run);
   const PlannedTask& plan_of(int request) const;
   // A goal request as a problem over `world`'s objects from the facts `init`.
   static TaskPlanRequest goal_request(TaskPlanRequest request, const World& world,

@@ -1,6 +1,6 @@
 // Placeholder robots as PDDL text: the domain's type tree, names per type, init templates with
 // the type hierarchy, and the text added to a problem (comments skipped, lines kept).
-#include "dispatcher/decompose/placeholders.h"
+#include "dispatcher/io/placeholders.h"
 
 #include <gtest/gtest.h>
 
