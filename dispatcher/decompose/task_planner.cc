@@ -13,6 +13,7 @@
 #include "dispatcher/decompose/temporal_task_planner.h"
 #include "planner/ground/grounder.h"
 #include "planner/pddl/front_end.h"
+#include "planner/pddl/signature.h"
 #include "planner/validate/validator.h"
 
 namespace fleetplan::dispatcher {
@@ -49,22 +50,21 @@ void solve(const TaskPlanRequest& request, const DecomposeMapping& mapping, Plan
   const std::string problem_name = request.problem_file.empty()
                                        ? "task " + request.task_id + " (problem)"
                                        : request.problem_file;
-  std::optional<planner::LiftedTask> built;
-  if (request.domain) {  // parsed once for the scenario (a classical domain)
-    built = planner::pddl::build_task(
-        *request.domain, planner::pddl::parse_problem(problem_text, problem_name), fe_options,
-        &warnings);
-  } else {
-    const std::string domain_text = request.domain_text.empty()
-                                        ? planner::pddl::read_file(request.domain_file)
-                                        : request.domain_text;
-    if (is_temporal_domain_text(domain_text, request.domain_file)) {
-      plan_temporal_task(request, mapping, domain_text, problem_text, problem_name, out);
-      return;
-    }
-    built = planner::pddl::build_task(domain_text, request.domain_file, problem_text,
-                                      problem_name, fe_options, &warnings);
+  // The domain parsed once for the scenario, or here (a request of its own).
+  std::shared_ptr<const planner::pddl::ast::Domain> domain = request.domain;
+  if (!domain) {
+    domain = std::make_shared<const planner::pddl::ast::Domain>(planner::pddl::parse_domain(
+        request.domain_text.empty() ? planner::pddl::read_file(request.domain_file)
+                                    : request.domain_text,
+        request.domain_file));
   }
+  const planner::pddl::ast::Problem problem = planner::pddl::parse_problem(problem_text, problem_name);
+  if (planner::pddl::is_temporal(*domain)) {
+    plan_temporal_task(request, mapping, *domain, problem, out);
+    return;
+  }
+  const std::optional<planner::LiftedTask> built =
+      planner::pddl::build_task(*domain, problem, fe_options, &warnings);
   const planner::LiftedTask& lifted = *built;
   for (const auto& w : warnings) spdlog::warn("task {}: {}", request.task_id, w.format());
   const planner::GroundTask ground = planner::ground(lifted);

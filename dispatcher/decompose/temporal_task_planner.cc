@@ -12,17 +12,12 @@ namespace fleetplan::dispatcher {
 
 namespace temporal = planner::temporal;
 
-bool is_temporal_domain_text(const std::string& domain_text, const std::string& domain_name) {
-  return !planner::pddl::parse_domain(domain_text, domain_name).durative_actions.empty();
-}
-
 void plan_temporal_task(const TaskPlanRequest& request, const DecomposeMapping& mapping,
-                        const std::string& domain_text, const std::string& problem_text,
-                        const std::string& problem_name, PlannedTask& out) {
+                        const planner::pddl::ast::Domain& domain,
+                        const planner::pddl::ast::Problem& problem, PlannedTask& out) {
   std::vector<planner::Diagnostic> warnings;
-  const temporal::LiftedTemporalTask lifted = temporal::build_temporal_task(
-      planner::pddl::parse_domain(domain_text, request.domain_file),
-      planner::pddl::parse_problem(problem_text, problem_name), &warnings);
+  const temporal::LiftedTemporalTask lifted =
+      temporal::build_temporal_task(domain, problem, &warnings);
   for (const auto& w : warnings) spdlog::warn("task {}: {}", request.task_id, w.format());
   const temporal::GroundTemporalTask ground = temporal::ground_temporal(lifted);
   out.facts = ground.task.num_facts();
@@ -36,7 +31,8 @@ void plan_temporal_task(const TaskPlanRequest& request, const DecomposeMapping& 
 
   // The independent check, on the lifted task and the plan as it prints.
   const temporal::TemporalValidationReport report = temporal::validate_temporal_plan(
-      lifted, temporal::read_temporal_plan(temporal::format_temporal_plan(plan), problem_name));
+      lifted, temporal::read_temporal_plan(temporal::format_temporal_plan(plan),
+                                   "task " + request.task_id + " (plan)"));
   if (!report.valid) {
     out.failure = PlanFailure::kInternal;
     out.error = "the temporal planner's plan does not validate: " + report.format();

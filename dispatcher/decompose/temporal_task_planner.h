@@ -7,17 +7,15 @@
 #include <string>
 
 #include "dispatcher/decompose/task_planner.h"
+#include "planner/pddl/ast.h"
 
 namespace fleetplan::dispatcher {
 
-// Whether the domain text declares a `:durative-action` (temporal_files.h
-// is_temporal_domain, on a text). Throws SyntaxError as the front end does.
-bool is_temporal_domain_text(const std::string& domain_text, const std::string& domain_name);
-
 // Fills `out` (plan, graph, statistics; ok, or failure kInternal when the plan does not
-// validate). Throws the planner's typed exceptions, which plan_task maps to failure reasons.
+// validate) for a task of a domain that declares durative actions, from the parsed files.
+// Throws the planner's typed exceptions, which plan_task maps to failure reasons.
 void plan_temporal_task(const TaskPlanRequest& request, const DecomposeMapping& mapping,
-                        const std::string& domain_text, const std::string& problem_text,
-                        const std::string& problem_name, PlannedTask& out);
+                        const planner::pddl::ast::Domain& domain,
+                        const planner::pddl::ast::Problem& problem, PlannedTask& out);
 
 }  // namespace fleetplan::dispatcher

@@ -10,6 +10,7 @@
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/reader_parts.h"
 #include "planner/pddl/front_end.h"
+#include "planner/pddl/signature.h"
 #include "planner/search/planner_configs.h"
 
 namespace fleetplan::dispatcher {
@@ -277,23 +278,14 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
   // Syntax errors point into the domain file itself.
   out.domain = std::make_shared<const planner::pddl::ast::Domain>(
       planner::pddl::parse_domain(text, out.domain_file));
-  const planner::pddl::ast::Domain& ast = *out.domain;
-  out.domain_name = lower(ast.name.text);
-  out.domain_types = TypeTree(ast);
+  // From here on the domain is its signature (types, schemas): the AST is the planner's.
+  const planner::pddl::DomainSignature domain_signature = planner::pddl::signature(*out.domain);
+  out.domain_name = domain_signature.name;
+  out.domain_types = TypeTree(domain_signature);
   std::map<std::string, std::vector<std::string>> parameters;
-  for (const auto& action : ast.actions) {
-    const std::string name = lower(action.name.text);
-    out.domain_actions.push_back(name);
-    for (const auto& group : action.parameters) {
-      for (const auto& variable : group.variables) parameters[name].push_back(lower(variable.text));
-    }
-  }
-  for (const auto& action : ast.durative_actions) {
-    const std::string name = lower(action.name.text);
-    out.domain_actions.push_back(name);
-    for (const auto& group : action.parameters) {
-      for (const auto& variable : group.variables) parameters[name].push_back(lower(variable.text));
-    }
+  for (const auto& schema : domain_signature.schemas) {
+    out.domain_actions.push_back(schema.name);
+    parameters[schema.name] = schema.parameters;
   }
 
   if (auto planner_field = field.find("planner")) read_planner(*planner_field, out);
@@ -329,7 +321,7 @@ TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
   TaskPlanRequest request;
   request.task_id = task.id;
   request.domain_file = planning.domain_file;
-  if (planning.domain && planning.domain->durative_actions.empty()) request.domain = planning.domain;
+  request.domain = planning.domain;  // parsed once: no task parses it again
   request.planner = planning.planner;
   if (fields.problem) {
     request.problem_file = resolve(planning.scenario_file, fields.problem->text());

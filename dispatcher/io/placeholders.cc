@@ -42,16 +42,11 @@ std::size_t find_section(const std::string& text, const std::string& keyword, st
 
 }  // namespace
 
-TypeTree::TypeTree(const planner::pddl::ast::Domain& domain) {
-  for (const auto& group : domain.types) {
-    for (const auto& name : group.names) {
-      const std::string type = lower(name.text);
-      if (!parents_.count(type)) types_.push_back(type);
-      auto& parents = parents_[type];
-      if (group.type) {
-        for (const auto& parent : group.type->names) parents.push_back(lower(parent.text));
-      }
-    }
+TypeTree::TypeTree(const planner::pddl::DomainSignature& domain) {
+  for (const auto& declaration : domain.types) {
+    if (!parents_.count(declaration.name)) types_.push_back(declaration.name);
+    auto& parents = parents_[declaration.name];
+    parents.insert(parents.end(), declaration.parents.begin(), declaration.parents.end());
   }
   // Types only named as parents are types too.
   std::vector<std::string> more;
@@ -182,10 +177,9 @@ std::string add_to_problem(const std::string& problem, const PlaceholderText& te
 std::set<std::string> declared_objects(const std::string& problem_text) {
   std::set<std::string> out;
   try {
-    const planner::pddl::ast::Problem problem =
-        planner::pddl::parse_problem(problem_text, "problem");
-    for (const auto& group : problem.objects) {
-      for (const auto& name : group.names) out.insert(lower(name.text));
+    for (const std::string& name : planner::pddl::declared_objects(
+             planner::pddl::parse_problem(problem_text, "problem"))) {
+      out.insert(name);
     }
   } catch (const planner::InputError&) {
     // The planner reports it with its position.

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/pddl/ast.h"
+#include "planner/pddl/signature.h"
 
 namespace fleetplan::dispatcher {
 
@@ -18,7 +18,7 @@ namespace fleetplan::dispatcher {
 class TypeTree {
  public:
   TypeTree() = default;
-  explicit TypeTree(const planner::pddl::ast::Domain& domain);
+  explicit TypeTree(const planner::pddl::DomainSignature& domain);
   bool has(const std::string& type) const;
   // Reflexive: every type is a subtype of itself; every type is a subtype of `object`.
   bool is_subtype(const std::string& type, const std::string& ancestor) const;

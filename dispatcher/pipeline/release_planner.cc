@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planner/pddl/front_end.h"
+#include "planner/pddl/signature.h"
 
 namespace fleetplan::dispatcher {
 
@@ -45,7 +46,7 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
           planner::pddl::read_file(options.world.domain_file), options.world.domain_file));
     }
     // A temporal domain has no world yet (docs/world.md): its goals plan from the initial one.
-    classical_ = domain_->durative_actions.empty();
+    classical_ = !planner::pddl::is_temporal(*domain_);
     if ((goals || options.keep_world) && classical_) {
       const WorldDescription& w = options.world;
       world_ = std::make_unique<World>(domain_, w.objects, w.init, w.placeholders);

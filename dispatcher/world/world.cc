@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "planner/pddl/front_end.h"
+#include "planner/pddl/signature.h"
 #include "planner/validate/axiom_evaluator.h"
 #include "planner/validate/formula_evaluator.h"
 #include "planner/validate/formula_printer.h"
@@ -67,7 +68,7 @@ bool must_follow(const StepAccess& earlier, const StepAccess& later) {
 World::World(std::shared_ptr<const planner::pddl::ast::Domain> domain, const std::string& objects,
              const std::string& init, const std::vector<std::string>& placeholders)
     : domain_(std::move(domain)), objects_(objects) {
-  const std::string text = problem_text(domain_->name.text, objects, init, "(and)");
+  const std::string text = problem_text(planner::pddl::domain_name(*domain_), objects, init, "(and)");
   task_ = planner::pddl::build_task(
       *domain_,
       planner::pddl::parse_problem(text, "the world (pddl.objects, pddl.init and the placeholders)"),

@@ -8,6 +8,7 @@ add_library(fleetplan_pddl
   build_problem.cc
   build_types.cc
   front_end.cc
+  signature.cc
   grammar.cc
   parser.cc
   source_text.cc

@@ -7,6 +7,7 @@
 
 #include "dispatcher/decompose/task_plan_pool.h"
 #include "dispatcher/decompose/task_planner.h"
+#include "planner/pddl/front_end.h"
 
 namespace fleetplan::dispatcher {
 namespace {
@@ -52,6 +53,17 @@ TaskPlanRequest request(const std::string& id, const std::string& goal) {
   r.problem_text = problem(goal);
   r.planner.config = "astar-blind";  // optimal: the plan below is the only shortest one
   return r;
+}
+
+// The domain parsed once for a scenario wins over its text: an instance parses only its problem.
+TEST(TaskPlannerTest, TheDomainParsedOnceIsUsedAsItIs) {
+  TaskPlanRequest r = request("fetch", "(part-at bolt store)");
+  r.domain = std::make_shared<const planner::pddl::ast::Domain>(
+      planner::pddl::parse_domain(kDomain, "cell.pddl"));
+  r.domain_text = "(define (domain broken";  // would not parse
+  const PlannedTask t = plan_task(r, cell_mapping());
+  ASSERT_TRUE(t.ok) << t.error;
+  EXPECT_EQ(t.plan, plan_task(request("fetch", "(part-at bolt store)"), cell_mapping()).plan);
 }
 
 TEST(TaskPlannerTest, PlanBecomesAnActionGraphWithBindingGroup) {

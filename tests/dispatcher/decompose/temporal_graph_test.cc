@@ -98,6 +98,18 @@ TEST(TemporalPlanInstance, GraphCarriesThePlansDurationsAndOrderings) {
   EXPECT_EQ(find(g, "wait_load_at_machine")->binding_group, "robot_1");
 }
 
+// A scenario's domain is parsed once (PlanningScenario::domain): a plan instance given it reads
+// no domain file - temporal domains too.
+TEST(TemporalPlanInstance, TheDomainParsedOnceIsNotReadAgain) {
+  TaskPlanRequest r = request("deliver.pddl");
+  r.domain = std::make_shared<const planner::pddl::ast::Domain>(
+      planner::pddl::parse_domain(planner::pddl::read_file(kIrosDomain), kIrosDomain));
+  r.domain_file = "/nonexistent/domain.pddl";  // names it in messages only
+  const PlannedTask planned = plan_task(r, iros_mapping());
+  ASSERT_TRUE(planned.ok) << planned.error;
+  EXPECT_EQ(planned.plan, plan_task(request("deliver.pddl"), iros_mapping()).plan);
+}
+
 TEST(TemporalPlanInstance, EverySchedulerThatKeepsTheEdgesGivesAValidPlan) {
   const TaskPlanRequest r = request("deliver.pddl");
   const PlannedTask planned = plan_task(r, iros_mapping());

@@ -17,7 +17,7 @@ const char* kDomain =
     "?p)))\n";
 
 TypeTree tree() {
-  return TypeTree(planner::pddl::parse_domain(kDomain, "d.pddl"));
+  return TypeTree(planner::pddl::signature(planner::pddl::parse_domain(kDomain, "d.pddl")));
 }
 
 TEST(PlaceholdersTest, TypeTreeKnowsTheHierarchy) {
