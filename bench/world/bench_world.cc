@@ -1,6 +1,9 @@
 // bench_world: random multi-task world scenarios (world_workload.h) planned from their world
 // and run under every policy, each run checked by the invariants and the execution check
 // (docs/world.md). A line per scenario, then a table; --json writes every scenario's figures.
+// With --scenario FILE (repeatable): the bundled planning scenarios instead, each run with
+// --seeds seeds and every capability failing with --failure-probability - the replanning
+// latency on each bundled robot domain, a line per scenario file.
 //
 // Decisions:
 // - A violation (invariant or execution check) or a task neither done nor reported with a
@@ -22,6 +25,7 @@
 
 #include "bench/common/command_line.h"
 #include "bench/world/world_workload.h"
+#include "dispatcher/io/planning_scenario.h"
 
 namespace po = boost::program_options;
 using namespace fleetplan::bench;
@@ -33,6 +37,70 @@ double quantile(std::vector<double> xs, double q) {
   std::sort(xs.begin(), xs.end());
   const std::size_t k = std::min(xs.size() - 1, static_cast<std::size_t>(q * (xs.size() - 1) + 0.5));
   return xs[k];
+}
+
+// The bundled scenarios: per file, `seeds` runs (its seed replaced) with every capability of the
+// fleet failing with probability p; a line per file. Returns the violations.
+int run_bundled(const std::vector<std::string>& files, int seeds, int first_seed, double p,
+                const std::string& json_file) {
+  using namespace fleetplan::dispatcher;
+  std::cout << fmt::format("{:<28} {:>5} {:>6} {:>6} {:>8} {:>8} {:>7} {:>9} {:>9} {:>9} {:>5}\n",
+                           "scenario", "runs", "tasks", "done", "failures", "replans",
+                           "recov.", "median ms", "p90 ms", "max ms", "viol.");
+  int violations = 0;
+  nlohmann::json out = nlohmann::json::array();
+  std::vector<double> all;
+  for (const std::string& file : files) {
+    int runs = 0, tasks = 0, done = 0, failures = 0, replans = 0, recovered = 0, bad = 0;
+    std::vector<double> latency;
+    for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
+      PlanningScenario input = read_planning_scenario_file(file);
+      input.scenario.seed = static_cast<std::uint64_t>(seed);
+      if (p > 0) {
+        for (const Robot& robot : input.scenario.robots) {
+          for (const auto& [capability, suitability] : robot.capabilities) {
+            input.scenario.failure_probability[capability] = p;
+          }
+        }
+      }
+      const WorldOutcome outcome = run_world_scenario(input);
+      for (const WorldRun& run : outcome.runs) {
+        ++runs;
+        tasks += run.tasks;
+        done += run.done;
+        failures += run.failures;
+        replans += run.replans;
+        recovered += run.recovered;
+        bad += static_cast<int>(run.violations.size()) + run.unexplained;
+        for (const std::string& v : run.violations) {
+          std::cerr << fmt::format("{} seed {} {}: {}\n", file, seed, run.policy, v);
+        }
+      }
+      latency.insert(latency.end(), outcome.failure_replan_seconds.begin(),
+                     outcome.failure_replan_seconds.end());
+    }
+    violations += bad;
+    all.insert(all.end(), latency.begin(), latency.end());
+    const std::string name = std::filesystem::path(file).filename().string();
+    std::cout << fmt::format(
+        "{:<28} {:>5} {:>6} {:>6} {:>8} {:>8} {:>7} {:>9.2f} {:>9.2f} {:>9.2f} {:>5}\n", name,
+        runs, tasks, done, failures, replans, recovered, 1e3 * quantile(latency, 0.5),
+        1e3 * quantile(latency, 0.9), 1e3 * quantile(latency, 1.0), bad);
+    out.push_back({{"scenario", name}, {"runs", runs}, {"tasks", tasks}, {"done", done},
+                   {"failures", failures}, {"replans", replans}, {"recovered", recovered},
+                   {"replan_ms_median", 1e3 * quantile(latency, 0.5)},
+                   {"replan_ms_p90", 1e3 * quantile(latency, 0.9)},
+                   {"replan_ms_max", 1e3 * quantile(latency, 1.0)}, {"violations", bad}});
+  }
+  std::cout << fmt::format("\nafter a failure: {} plans made again, median {:.2f} ms, p90 {:.2f} ms "
+                           "(the failed step to the new action graph); violations {}\n",
+                           all.size(), 1e3 * quantile(all, 0.5), 1e3 * quantile(all, 0.9),
+                           violations);
+  if (!json_file.empty()) {
+    std::ofstream(json_file) << nlohmann::json{{"bundled", out}, {"violations", violations}}.dump(1)
+                             << "\n";
+  }
+  return violations;
 }
 
 }  // namespace
@@ -57,12 +125,22 @@ int main(int argc, char** argv) {
       "failure-probability",
       po::value(&workload.failure_probability)->default_value(workload.failure_probability),
       "that an execution fails (pick and move): its goal task is planned again")(
-      "quiet", "no line per scenario");
+      "quiet", "no line per scenario")(
+      "scenario", po::value<std::vector<std::string>>()->composing(),
+      "a bundled planning scenario (repeatable): run it --seeds times instead of the random "
+      "ones, every capability failing with --failure-probability");
   po::variables_map vm;
   if (const int code = parse_command_line(argc, argv, options, "bench_world", vm); code >= 0) {
     return code;
   }
   spdlog::set_level(spdlog::level::warn);  // the searches' progress lines
+  if (vm.count("scenario")) {
+    spdlog::set_level(spdlog::level::err);  // "not planned" of tasks that can no longer be done
+    return run_bundled(vm["scenario"].as<std::vector<std::string>>(), seeds, first_seed,
+                       workload.failure_probability, json_file) > 0
+               ? 1
+               : 0;
+  }
   const std::filesystem::path domain_path = std::filesystem::absolute(domain);
   const std::string scenario_file = (domain_path.parent_path() / "random-world.yaml").string();
 

@@ -102,8 +102,11 @@ std::string make_world_scenario(std::uint64_t seed, const std::string& domain_pa
 
 WorldOutcome run_world_scenario(const std::string& text, const std::string& file_name,
                                 int threads) {
+  return run_world_scenario(dispatcher::read_planning_scenario(text, file_name), threads);
+}
+
+WorldOutcome run_world_scenario(const dispatcher::PlanningScenario& input, int threads) {
   using namespace dispatcher;
-  const PlanningScenario input = read_planning_scenario(text, file_name);
   ReleasePlanner planner(input.scenario, input.requests, input.mapping,
                          {threads, input.latency, world_of(input)});
   WorldOutcome out;

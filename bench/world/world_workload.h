@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+namespace fleetplan::dispatcher {
+struct PlanningScenario;
+}
+
 namespace fleetplan::bench {
 
 struct WorldWorkloadOptions {
@@ -63,5 +67,7 @@ struct WorldOutcome {
 };
 WorldOutcome run_world_scenario(const std::string& text, const std::string& file_name,
                                 int threads = 1);
+// The same for a scenario read already (a bundled one, its seed and failures set by the caller).
+WorldOutcome run_world_scenario(const dispatcher::PlanningScenario& input, int threads = 1);
 
 }  // namespace fleetplan::bench

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/world/world_workload.h"
+#include "dispatcher/io/planning_scenario.h"
 
 namespace fleetplan::bench {
 namespace {
@@ -59,6 +60,37 @@ TEST(RandomWorldsTest, FailedStepsAreReplannedAndTheRunsStayTrue) {
 
 // Where every step can be done (an arm in every ward, one item per task), the world predicted
 // ahead is the one each run projects at every release: no task is planned again, all are done.
+// The bundled planning scenarios with goal tasks, every capability failing a tenth of the time
+// (what `bench_world --scenario` measures): runs that stay true, goal tasks planned again.
+TEST(RandomWorldsTest, BundledScenariosWithRandomFailuresStayTrue) {
+  int failures = 0, replans = 0;
+  for (const char* name : {"hospital-world.yaml", "hospital-failure.yaml", "paper-exp2-pddl.yaml",
+                           "waypoints-goals.yaml"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE(std::string(name) + " seed " + std::to_string(seed));
+      dispatcher::PlanningScenario input = dispatcher::read_planning_scenario_file(
+          std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/" + name);
+      input.scenario.seed = seed;
+      for (const dispatcher::Robot& robot : input.scenario.robots) {
+        for (const auto& [capability, suitability] : robot.capabilities) {
+          input.scenario.failure_probability[capability] = 0.1;
+        }
+      }
+      const WorldOutcome outcome = run_world_scenario(input);
+      for (const WorldRun& run : outcome.runs) {
+        SCOPED_TRACE(run.policy);
+        EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
+        EXPECT_EQ(run.unexplained, 0);
+        EXPECT_EQ(run.done + run.reported, run.tasks);
+        failures += run.failures;
+        replans += run.replans;
+      }
+    }
+  }
+  EXPECT_GT(failures, 0);
+  EXPECT_GT(replans, 0);
+}
+
 TEST(RandomWorldsTest, ThePredictionIsTheWorldWhenEveryStepIsDone) {
   WorldWorkloadOptions options;
   options.arm_probability = 1;
