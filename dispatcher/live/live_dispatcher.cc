@@ -83,6 +83,10 @@ RunProgress LiveDispatcher::progress() const {
   return engine_->progress();
 }
 
+std::size_t LiveDispatcher::event_count() const {
+  return engine_->events().size();
+}
+
 bool LiveDispatcher::has_task(const std::string& id) const {
   for (const Task& known : scenario().tasks) {
     if (known.id == id) return true;

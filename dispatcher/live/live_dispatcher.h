@@ -115,6 +115,7 @@ class LiveDispatcher {
   // What the run has done and has in flight (the world's projection, docs/world.md).
   RunProgress progress() const;
   bool has_task(const std::string& id) const;
+  std::size_t event_count() const;  // the run's events so far (finish() reports them)
   // Task `task`'s `index`-th action: its graph's, then those of plans made again ("pick@2").
   const Action& action(int task, int index) const;
 

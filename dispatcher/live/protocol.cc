@@ -188,18 +188,16 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
     }
     advance();
     dispatcher_->check_report(robot, task, action);
-    if (planner_ && (!set.empty() || !clear.empty())) {
-      planner_->observe(dispatcher_->progress(), set, clear);
-    }
+    if (planner_ && (!set.empty() || !clear.empty())) observe(set, clear);
     dispatcher_->failed(robot, optional_text(root, "reason"), task, action);
   } else if (event == "observe") {
     root.expect_keys({"event", "time", "set", "clear"});
-    ReleasePlanner& w = world("event");
+    world("event");  // an error without one
     std::vector<planner::GroundAtom> set, clear;
     if (auto f = root.find("set")) set = facts_of(*f);
     if (auto f = root.find("clear")) clear = facts_of(*f);
     advance();
-    w.observe(dispatcher_->progress(), set, clear);
+    observe(set, clear);
   } else if (event == "world") {
     root.expect_keys({"event", "time"});
     world("event");
@@ -252,6 +250,12 @@ void LiveSession::release(const YamlField& field, const PlaceBook& places,
   advance();
   planner_->add_request(std::move(request));
   dispatcher_->release_task(std::move(task), /*planned_at_release=*/true);
+}
+
+void LiveSession::observe(const std::vector<planner::GroundAtom>& set,
+                          const std::vector<planner::GroundAtom>& clear) {
+  planner_->observe(dispatcher_->progress(), set, clear);
+  observations_.push_back({dispatcher_->event_count(), planner_->shared_world(), set, clear});
 }
 
 ReleasePlanner& LiveSession::world(const char* field) const {
@@ -316,6 +320,19 @@ std::string LiveSession::summary() {
                       {"actions_done", r.actions_done}});
   }
   j["robots"] = std::move(robots);
+  if (planner_ && planner_->has_world()) {
+    // As after a simulated run (fleetplan run): the steps replayed on the world, the invariants.
+    const Scenario dispatched = planner_->planned_scenario(dispatcher_->scenario(), 0);
+    const ExecutionReport check =
+        check_execution(dispatched, planner_->world_tasks(dispatcher_->scenario()), result,
+                        observations_);
+    std::vector<std::string> violations =
+        check_invariants(dispatched, result, /*listed_durations=*/false);
+    violations.insert(violations.end(), check.violations.begin(), check.violations.end());
+    for (const std::string& v : violations) spdlog::warn("execution check: {}", v);
+    j["execution_check"] = {
+        {"steps", check.steps}, {"goals", check.goals}, {"violations", violations}};
+  }
   ended_ = true;
   return dump_line(j);
 }

@@ -23,6 +23,7 @@
 #include "dispatcher/io/yaml_field.h"
 #include "dispatcher/live/fleet_reader.h"
 #include "dispatcher/live/live_dispatcher.h"
+#include "dispatcher/world/execution_check.h"
 #include "planner/lifted_task.h"
 
 namespace fleetplan::dispatcher {
@@ -43,8 +44,9 @@ class LiveSession {
   // starting with '#' are ignored. Never throws for bad input.
   std::vector<std::string> handle_line(std::string_view line);
   bool ended() const { return ended_; }  // after an `end` event
-  // The summary reply: tasks done, total wait (the paper's metric) and per-robot figures.
-  // Ends the session.
+  // The summary reply: tasks done, total wait (the paper's metric) and per-robot figures; with
+  // a world, the execution check of the session (its steps replayed with the observations, as
+  // after a simulated run) and the invariants. Ends the session.
   std::string summary();
 
   LiveDispatcher& dispatcher() { return *dispatcher_; }
@@ -63,6 +65,10 @@ class LiveSession {
   std::shared_ptr<const PlanningScenario> planning_;  // null: tasks list their actions
   std::unique_ptr<ReleasePlanner> planner_;  // plans at release, keeps the world; before dispatcher_
   std::unique_ptr<LiveDispatcher> dispatcher_;
+  std::vector<Observation> observations_;  // for the execution check at the end
+  // Sensing: the facts in the world now, and in the record the check replays.
+  void observe(const std::vector<planner::GroundAtom>& set,
+               const std::vector<planner::GroundAtom>& clear);
   int line_number_ = 0;
   bool ended_ = false;
 };

@@ -102,6 +102,7 @@ class ReleasePlanner {
   // index. Throws std::invalid_argument when the task has a request already.
   int add_request(TaskPlanRequest request);
   bool has_shared_world() const { return world_ != nullptr; }
+  World* shared_world() { return world_.get(); }  // the goal tasks' (null without one)
   // "(at tray ward-a)" in the world (World::parse_fact); throws WorldError, also without one.
   planner::GroundAtom parse_fact(const std::string& fact) const;
   // Sensing: facts observed true (`set`) or false (`clear`) in the run's world now, after the

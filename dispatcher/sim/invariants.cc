@@ -98,7 +98,8 @@ void check_separations(const Task& task, const SimulationResult& result,
 }  // namespace
 
 std::vector<std::string> check_invariants(const Scenario& scenario,
-                                          const SimulationResult& result) {
+                                          const SimulationResult& result,
+                                          bool listed_durations) {
   std::vector<std::string> problems;
   auto fail = [&](std::string message) { problems.push_back(std::move(message)); };
 
@@ -228,7 +229,8 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
         }
         const double ran =
             executed.count({task.id, action.name}) ? executed[{task.id, action.name}] : 0;
-        if (std::abs(ran - action.duration) > 1e-6 * std::max(1.0, action.duration)) {
+        if (listed_durations &&
+            std::abs(ran - action.duration) > 1e-6 * std::max(1.0, action.duration)) {
           fail(fmt::format("{}/{} executed for {} min, its duration is {}", task.id, action.name,
                            ran, action.duration));
         }

@@ -114,6 +114,8 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
 // released task done or reported with a reason, a done action executed for exactly its
 // duration, events in time order; temporal plans: timed orderings kept, separated actions never
 // held by one robot at once, a present robot waiting at its action while the action runs.
-std::vector<std::string> check_invariants(const Scenario& scenario, const SimulationResult& result);
+// `listed_durations` false: a live session's, whose actions take as long as the robots say.
+std::vector<std::string> check_invariants(const Scenario& scenario, const SimulationResult& result,
+                                          bool listed_durations = true);
 
 }  // namespace fleetplan::dispatcher

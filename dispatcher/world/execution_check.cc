@@ -39,8 +39,13 @@ class Replay {
     }
   }
 
-  ExecutionReport run(const SimulationResult& result) {
-    for (const Event& e : result.events) {
+  ExecutionReport run(const SimulationResult& result, const std::vector<Observation>& observed) {
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < result.events.size(); ++i) {
+      for (; next < observed.size() && observed[next].before_event <= i; ++next) {
+        observe(observed[next]);
+      }
+      const Event& e = result.events[i];
       switch (e.kind) {
         case EventKind::kStarted:
           started(e);
@@ -66,6 +71,14 @@ class Replay {
   }
 
  private:
+  void observe(const Observation& o) {
+    if (o.world == nullptr) return;
+    auto state = states_.find(o.world);
+    if (state == states_.end()) state = states_.emplace(o.world, o.world->initial_state()).first;
+    for (const planner::GroundAtom& atom : o.clear) state->second.shared.erase(atom);
+    for (const planner::GroundAtom& atom : o.set) state->second.shared.insert(atom);
+  }
+
   // The step an event names, in its task's world; nullopt outside any world.
   struct Located {
     int task;
@@ -208,8 +221,9 @@ class Replay {
 }  // namespace
 
 ExecutionReport check_execution(const Scenario& scenario, const std::vector<WorldTask>& tasks,
-                                const SimulationResult& result) {
-  return Replay(scenario, tasks).run(result);
+                                const SimulationResult& result,
+                                const std::vector<Observation>& observations) {
+  return Replay(scenario, tasks).run(result, observations);
 }
 
 }  // namespace fleetplan::dispatcher

@@ -32,9 +32,19 @@ struct ExecutionReport {
   bool ok() const { return violations.empty(); }
 };
 
-// `scenario` holds the graphs the run dispatched (Action::step names each step). Throws
-// WorldError when a step does not fit its task's world (a bug: the plan came from it).
+// Facts set or cleared in a world from outside the run's steps - live mode's sensing (`observe`,
+// a `failed` report's observed facts) - just before the run's event `before_event`.
+struct Observation {
+  std::size_t before_event = 0;
+  World* world = nullptr;
+  std::vector<planner::GroundAtom> set, clear;
+};
+
+// `scenario` holds the graphs the run dispatched (Action::step names each step); `observations`
+// in the order they came. Throws WorldError when a step does not fit its task's world (a bug:
+// the plan came from it).
 ExecutionReport check_execution(const Scenario& scenario, const std::vector<WorldTask>& tasks,
-                                const SimulationResult& result);
+                                const SimulationResult& result,
+                                const std::vector<Observation>& observations = {});
 
 }  // namespace fleetplan::dispatcher

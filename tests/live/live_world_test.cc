@@ -252,6 +252,10 @@ TEST(LiveWorldTest, AFailedActionsTaskIsPlannedAgainFromWhatTheRobotObserved) {
   const Json s = Json::parse(summary);
   EXPECT_EQ(s["action_failures"], 1);
   EXPECT_EQ(s["replans"], 1);
+  // The session's steps replayed on the world with the arm's observation: all possible.
+  EXPECT_TRUE(s["execution_check"]["violations"].empty()) << s["execution_check"].dump();
+  EXPECT_GE(s["execution_check"]["steps"], 5);
+  EXPECT_EQ(s["execution_check"]["goals"], 1);
 }
 
 TEST(LiveWorldTest, ATaskThatCanNoLongerBeDoneGetsTaskFailedAndTheSessionGoesOn) {
@@ -286,6 +290,42 @@ TEST(LiveWorldTest, ATaskThatCanNoLongerBeDoneGetsTaskFailedAndTheSessionGoesOn)
   bridge.run();
   ASSERT_EQ(bridge.commands("task_done").size(), 1u);
   EXPECT_EQ(bridge.commands("task_done")[0]["task"], "g2");
+}
+
+// The check replays the observations where they came: without them the steps of a task planned
+// from an observed world would not be possible; with a wrong report the check says so.
+TEST(LiveWorldTest, TheSessionsExecutionCheckReplaysTheObservations) {
+  LiveSession session(hospital(), LiveOptions{});
+  Bridge bridge(session);
+  bridge.send({{"event", "observe"},
+               {"time", 0},
+               {"clear", {"(item-at tray pharmacy)"}},
+               {"set", {"(item-at tray ward-b)"}}});
+  bridge.send({{"event", "task"}, {"task", {{"id", "t"}, {"goal", "(delivered tray ward-a)"}}}});
+  bridge.run();
+  // Someone takes the tray from ward A after the delivery - harmless: nothing needs it since.
+  bridge.send({{"event", "observe"}, {"clear", {"(item-at tray ward-a)"}}});
+  const Json s = Json::parse(session.summary());
+  EXPECT_EQ(s["tasks_done"], 1);
+  EXPECT_TRUE(s["execution_check"]["violations"].empty()) << s["execution_check"].dump();
+  EXPECT_EQ(s["execution_check"]["goals"], 1);
+}
+
+// An observation that takes away what a step under way needs is not planned around (the plan
+// goes on until a step fails); when the robot then reports the step done anyway, the check says
+// the step was not possible in the world as observed.
+TEST(LiveWorldTest, TheExecutionCheckFindsAStepTheObservedWorldDidNotAllow) {
+  LiveSession session(hospital(), LiveOptions{});
+  Bridge bridge(session);
+  bridge.send({{"event", "task"},
+               {"time", 0},
+               {"task", {{"id", "t"}, {"goal", "(delivered tray ward-a)"}}}});
+  bridge.send({{"event", "observe"}, {"time", 0.5}, {"clear", {"(item-at tray pharmacy)"}}});
+  bridge.run();
+  const Json s = Json::parse(session.summary());
+  const auto violations = s["execution_check"]["violations"].get<std::vector<std::string>>();
+  ASSERT_FALSE(violations.empty());
+  EXPECT_NE(violations[0].find("(item-at tray pharmacy)"), std::string::npos) << violations[0];
 }
 
 TEST(LiveWorldTest, BadFactsAndSessionsWithoutAWorldGetAnErrorAndChangeNothing) {

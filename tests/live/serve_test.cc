@@ -123,6 +123,8 @@ TEST(ServeTest, TheHospitalIsServedFromItsWorldAndAFailedLoadIsPlannedAgain) {
   EXPECT_EQ(summary["tasks_done"], 3);
   EXPECT_EQ(summary["replans"], 1);
   EXPECT_EQ(summary["action_failures"], 1);
+  EXPECT_TRUE(summary["execution_check"]["violations"].empty()) << summary.dump();
+  EXPECT_EQ(summary["execution_check"]["goals"], 3);
 }
 
 TEST(ServeTest, AnUnreadableFleetFileIsAnInputError) {
