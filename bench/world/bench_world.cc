@@ -56,13 +56,7 @@ int run_bundled(const std::vector<std::string>& files, int seeds, int first_seed
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       PlanningScenario input = read_planning_scenario_file(file);
       input.scenario.seed = static_cast<std::uint64_t>(seed);
-      if (p > 0) {
-        for (const Robot& robot : input.scenario.robots) {
-          for (const auto& [capability, suitability] : robot.capabilities) {
-            input.scenario.failure_probability[capability] = p;
-          }
-        }
-      }
+      if (p > 0) fail_every_capability(input.scenario, p);
       const WorldOutcome outcome = run_world_scenario(input);
       for (const WorldRun& run : outcome.runs) {
         ++runs;

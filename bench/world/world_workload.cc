@@ -105,6 +105,14 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
   return run_world_scenario(dispatcher::read_planning_scenario(text, file_name), threads);
 }
 
+void fail_every_capability(dispatcher::Scenario& scenario, double p) {
+  for (const dispatcher::Robot& robot : scenario.robots) {
+    for (const auto& [capability, suitability] : robot.capabilities) {
+      scenario.failure_probability[capability] = p;
+    }
+  }
+}
+
 WorldOutcome run_world_scenario(const dispatcher::PlanningScenario& input, int threads) {
   using namespace dispatcher;
   ReleasePlanner planner(input.scenario, input.requests, input.mapping,

@@ -19,6 +19,7 @@
 
 namespace fleetplan::dispatcher {
 struct PlanningScenario;
+struct Scenario;
 }
 
 namespace fleetplan::bench {
@@ -69,5 +70,7 @@ WorldOutcome run_world_scenario(const std::string& text, const std::string& file
                                 int threads = 1);
 // The same for a scenario read already (a bundled one, its seed and failures set by the caller).
 WorldOutcome run_world_scenario(const dispatcher::PlanningScenario& input, int threads = 1);
+// Every capability of the scenario's fleet fails with probability `p` (Scenario::failure_probability).
+void fail_every_capability(dispatcher::Scenario& scenario, double p);
 
 }  // namespace fleetplan::bench

@@ -11,6 +11,13 @@ namespace {
 
 const std::string kFile = std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/random-world.yaml";
 
+// No violation, and every task done or reported with its reason.
+void expect_true(const WorldRun& run) {
+  EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
+  EXPECT_EQ(run.unexplained, 0);
+  EXPECT_EQ(run.done + run.reported, run.tasks);
+}
+
 TEST(RandomWorldsTest, EveryRunPassesTheExecutionCheck) {
   int replanned = 0, dependencies = 0, reported = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
@@ -20,9 +27,7 @@ TEST(RandomWorldsTest, EveryRunPassesTheExecutionCheck) {
     replanned += outcome.replanned;
     for (const WorldRun& run : outcome.runs) {
       SCOPED_TRACE(run.policy);
-      EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
-      EXPECT_EQ(run.unexplained, 0);
-      EXPECT_EQ(run.done + run.reported, run.tasks);
+      expect_true(run);
       dependencies += run.dependencies;
       reported += run.reported;
     }
@@ -46,8 +51,7 @@ TEST(RandomWorldsTest, FailedStepsAreReplannedAndTheRunsStayTrue) {
         make_world_scenario(seed, "../../domains/hospital/domain.pddl", options), kFile);
     for (const WorldRun& run : outcome.runs) {
       SCOPED_TRACE(run.policy);
-      EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
-      EXPECT_EQ(run.unexplained, 0);
+      expect_true(run);
       failures += run.failures;
       replans += run.replans;
       recovered += run.recovered;
@@ -71,17 +75,11 @@ TEST(RandomWorldsTest, BundledScenariosWithRandomFailuresStayTrue) {
       dispatcher::PlanningScenario input = dispatcher::read_planning_scenario_file(
           std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/" + name);
       input.scenario.seed = seed;
-      for (const dispatcher::Robot& robot : input.scenario.robots) {
-        for (const auto& [capability, suitability] : robot.capabilities) {
-          input.scenario.failure_probability[capability] = 0.1;
-        }
-      }
+      fail_every_capability(input.scenario, 0.1);
       const WorldOutcome outcome = run_world_scenario(input);
       for (const WorldRun& run : outcome.runs) {
         SCOPED_TRACE(run.policy);
-        EXPECT_TRUE(run.violations.empty()) << testing::PrintToString(run.violations);
-        EXPECT_EQ(run.unexplained, 0);
-        EXPECT_EQ(run.done + run.reported, run.tasks);
+        expect_true(run);
         failures += run.failures;
         replans += run.replans;
       }
