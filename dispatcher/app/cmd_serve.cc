@@ -51,7 +51,7 @@ int run_serve(const CommandArgs& cmd) {
 
   // A bridge reads each reply as soon as it is written: flush after every input line.
   std::string line;
-  while (!session.ended() && std::getline(std::cin, line)) {
+  while (!session.ended() && dispatcher::read_event_line(std::cin, line)) {
     for (const std::string& out : session.handle_line(line)) std::cout << out << "\n";
     std::cout.flush();
   }

@@ -1,5 +1,7 @@
 #include "dispatcher/io/yaml_field.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -158,6 +160,10 @@ double YamlField::number() const {
     fail("expected a number, got '" + node_.Scalar() + "'");
   }
   if (!std::isfinite(value)) fail("expected a finite number, got '" + node_.Scalar() + "'");
+  if (std::abs(value) > kMaxMagnitude) {
+    fail(fmt::format("{} is out of range: numbers are at most {:g} in magnitude", node_.Scalar(),
+                     kMaxMagnitude));
+  }
   return value;
 }
 

@@ -63,7 +63,10 @@ class YamlField {
 
   // Scalars, with the field's path in the error when the conversion fails.
   std::string text() const;
-  double number() const;  // finite
+  // Finite and at most kMaxMagnitude in magnitude: beyond, the sums and distances of minutes
+  // and map units would lose the precision the simulator works with.
+  static constexpr double kMaxMagnitude = 1e12;
+  double number() const;
   std::int64_t integer() const;
   bool is_number() const;
 

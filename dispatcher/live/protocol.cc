@@ -16,6 +16,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+struct TooDeep {};  // thrown by the parser's callback past kMaxDepth
+
 // Replies echo input (a parse error quotes the bad bytes, names come from files): bytes that
 // are not UTF-8 become U+FFFD instead of making dump() throw and end the session.
 std::string dump_line(const Json& j) {
@@ -120,15 +122,32 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
     out.push_back(error_reply("event", "the session has ended", 0));
     return out;
   }
-  // Strict JSON first (yaml-cpp, which reads the fields, would accept more than JSON).
+  if (line.size() > kMaxLineBytes) {
+    out.push_back(
+        error_reply("", fmt::format("the line is longer than {} bytes", kMaxLineBytes), 0));
+    return out;
+  }
+  // Strict JSON first (yaml-cpp, which reads the fields, would accept more than JSON), within
+  // the limits: nesting, numbers a double holds (docs/live.md, "Limits").
   try {
-    const auto parsed = nlohmann::json::parse(line);
+    const nlohmann::json::parser_callback_t depth = [](int level, nlohmann::json::parse_event_t,
+                                                       nlohmann::json&) {
+      if (level > kMaxDepth) throw TooDeep();
+      return true;
+    };
+    const auto parsed = nlohmann::json::parse(line, depth);
     if (!parsed.is_object()) {
       out.push_back(error_reply("", "expected a JSON object per line", 1));
       return out;
     }
   } catch (const nlohmann::json::parse_error& e) {
     out.push_back(error_reply("", std::string("not JSON: ") + e.what(), static_cast<int>(e.byte)));
+    return out;
+  } catch (const nlohmann::json::exception& e) {  // a number out of range: 1e400
+    out.push_back(error_reply("", std::string("not a JSON line fleetplan reads: ") + e.what(), 0));
+    return out;
+  } catch (const TooDeep&) {
+    out.push_back(error_reply("", fmt::format("nested deeper than {} levels", kMaxDepth), 0));
     return out;
   }
   try {
@@ -142,6 +161,12 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
     out.clear();
     const auto [field, text] = split_field(e.message());
     out.push_back(error_reply(field, text, e.where().column));
+  } catch (const std::exception& e) {
+    // A bug, not the input's fault - still no line ends the session: it is reported, logged,
+    // and the next line is read.
+    spdlog::error("line {}: internal error: {}", line_number_, e.what());
+    out.clear();
+    out.push_back(error_reply("", std::string("internal error: ") + e.what(), 0));
   }
   // Whatever the inputs so far made happen goes out, also after an error in a later field.
   for (const Command& c : dispatcher_->take_commands()) out.push_back(dump_line(command_json(c)));
@@ -294,6 +319,21 @@ std::string LiveSession::world_reply() const {
   }
   j["in_flight"] = std::move(steps);
   return dump_line(j);
+}
+
+bool read_event_line(std::istream& in, std::string& line, std::size_t limit) {
+  line.clear();
+  std::streambuf* buffer = in.rdbuf();
+  bool any = false;
+  std::size_t length = 0;
+  for (int c; (c = buffer->sbumpc()) != std::char_traits<char>::eof();) {
+    any = true;
+    if (c == '\n') return true;
+    // Past the limit only the length is kept: handle_line answers that the line is too long.
+    if (++length <= limit + 1) line += static_cast<char>(c);
+  }
+  in.setstate(std::ios::eofbit);
+  return any;
 }
 
 std::string LiveSession::summary() {

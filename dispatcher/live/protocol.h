@@ -14,6 +14,7 @@
 #pragma once
 
 #include <functional>
+#include <istream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -36,6 +37,11 @@ nlohmann::ordered_json command_json(const Command& command);
 
 class LiveSession {
  public:
+  // Limits (docs/live.md): a longer line, or one nested deeper, gets an error reply. Numbers
+  // must be finite, fit a double and be at most 1e12 in magnitude (YamlField::number()).
+  static constexpr std::size_t kMaxLineBytes = 1 << 20;
+  static constexpr int kMaxDepth = 32;
+
   // Throws planner::InputError when a planning scenario's world does not parse or check.
   LiveSession(Fleet fleet, LiveOptions options);
   ~LiveSession();
@@ -72,5 +78,11 @@ class LiveSession {
   int line_number_ = 0;
   bool ended_ = false;
 };
+
+// One line of `in` into `line` (without the newline), keeping at most limit + 1 bytes of it: a
+// longer line is consumed whole but not stored (handle_line then says it is too long), so no
+// input makes the server hold more than that. False at the end of the input.
+bool read_event_line(std::istream& in, std::string& line,
+                     std::size_t limit = LiveSession::kMaxLineBytes);
 
 }  // namespace fleetplan::dispatcher

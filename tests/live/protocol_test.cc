@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,60 @@ TEST_F(ProtocolTest, TheClockNeverGoesBack) {
 TEST_F(ProtocolTest, EndStopsTheSession) {
   EXPECT_TRUE(session.handle_line(R"({"event":"end"})").empty());
   EXPECT_TRUE(session.ended());
+}
+
+// No line ends the session (docs/live.md, "Limits"): numbers out of range or beyond 1e12, lines
+// nested too deep or too long, invalid UTF-8 - each gets one error reply and changes nothing.
+TEST_F(ProtocolTest, LinesPastTheLimitsGetAnErrorAndTheSessionGoesOn) {
+  const std::string deep = std::string(40, '[') + std::string(40, ']');
+  const std::string nested = R"({"event":"tick","x":)" + deep + "}";
+  const std::string long_line =
+      R"({"event":"tick","pad":")" + std::string(LiveSession::kMaxLineBytes, 'x') + "\"}";
+  struct Case {
+    std::string line;
+    const char* field;
+    const char* says;
+  };
+  const Case cases[] = {
+      {R"({"event":"task","task":{"id":"b","actions":[{"capability":"move","at":[0,0],"duration":1e400}]}})",
+       "", "number overflow"},
+      {R"({"event":"tick","time":-1e400})", "", "number overflow"},
+      {R"({"event":"tick","time":)" + std::string(400, '9') + "}", "", "number overflow"},
+      {R"({"event":"task","task":{"id":"c","actions":[{"capability":"move","at":[1e308,0],"duration":1}]}})",
+       "task.actions[0].at[0]", "at most 1e+12"},
+      {R"({"event":"tick","time":1e13})", "time", "at most 1e+12"},
+      {R"({"event":"position","robot":"tb","position":[-5e12,0]})", "position[0]", "at most"},
+      {nested, "", "nested deeper than 32"},
+      {long_line, "", "longer than"},
+      {"{\"event\":\"tick\",\"time\":\"\xff\xfe\"}", "", "UTF-8"},
+      {R"({"event":"task","task":{"id":7,"actions":{"capability":[]}}})", "task.actions", ""},
+  };
+  for (const Case& c : cases) {
+    const auto reply = single(session.handle_line(c.line));
+    EXPECT_EQ(reply["command"], "error") << c.line.substr(0, 200);
+    EXPECT_EQ(reply["field"], c.field) << reply.dump();
+    EXPECT_NE(reply["message"].get<std::string>().find(c.says), std::string::npos) << reply.dump();
+  }
+  EXPECT_TRUE(session.dispatcher().scenario().tasks.empty());
+  EXPECT_DOUBLE_EQ(session.dispatcher().now(), 0);
+  // ... and the session goes on.
+  const auto out = session.handle_line(
+      R"({"event":"task","time":1,"task":{"id":"t","actions":[{"capability":"move","at":"shelf","duration":1}]}})");
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(nlohmann::json::parse(out[0])["command"], "assign");
+}
+
+// The server's reader keeps at most the limit of a line (and one byte to tell it is longer).
+TEST(ReadEventLineTest, AnOverlongLineIsConsumedWholeAndNotKept) {
+  std::istringstream in(std::string(3 * 1024, 'x') + "\nshort\nlast");
+  std::string line;
+  ASSERT_TRUE(read_event_line(in, line, 1024));
+  EXPECT_EQ(line.size(), 1025u);
+  ASSERT_TRUE(read_event_line(in, line, 1024));
+  EXPECT_EQ(line, "short");
+  ASSERT_TRUE(read_event_line(in, line, 1024));
+  EXPECT_EQ(line, "last");
+  EXPECT_FALSE(read_event_line(in, line, 1024));
 }
 
 }  // namespace
