@@ -9,7 +9,9 @@
 #include <string>
 
 #include "dispatcher/app/command.h"
+#include "dispatcher/live/durable_session.h"
 #include "dispatcher/live/protocol.h"
+#include "planner/pddl/front_end.h"
 #include "dispatcher/policies/policy.h"
 #include "planner/errors.h"
 
@@ -26,7 +28,10 @@ int run_serve(const CommandArgs& cmd) {
                         "as the clock passes them; without it the fleet starts empty")(
       "policy,p", po::value(&policy)->default_value(policy),
       "allocation policy: auction (default), auction-paper, greedy or optimal-round")(
-      "no-summary", "do not write the summary line at the end");
+      "no-summary", "do not write the summary line at the end")(
+      "state", po::value<std::string>(),
+      "durable state: a journal file; every input line is made durable before its replies are "
+      "written, and a server restarted with the same file resumes where it was (docs/live.md)");
   po::positional_options_description positional;
   positional.add("fleet", 1);
   po::variables_map vm;
@@ -47,15 +52,30 @@ int run_serve(const CommandArgs& cmd) {
                fleet.scenario.robots.size(), policy);
   dispatcher::LiveOptions live_options;
   live_options.policy = policy;
-  dispatcher::LiveSession session(std::move(fleet), live_options);
-
   // A bridge reads each reply as soon as it is written: flush after every input line.
-  std::string line;
-  while (!session.ended() && dispatcher::read_event_line(std::cin, line)) {
-    for (const std::string& out : session.handle_line(line)) std::cout << out << "\n";
+  const auto write = [](const std::vector<std::string>& lines) {
+    for (const std::string& out : lines) std::cout << out << "\n";
     std::cout.flush();
+  };
+  std::string line;
+  if (vm.count("state")) {
+    // The journal is bound to the fleet file's text (and to no file: the empty fleet).
+    const std::string fleet_text =
+        fleet_file.empty() ? std::string() : planner::pddl::read_file(fleet_file);
+    dispatcher::DurableSession session(std::move(fleet), live_options,
+                                       vm["state"].as<std::string>(), fleet_text);
+    write(session.resume_lines());
+    while (!session.ended() && dispatcher::read_event_line(std::cin, line)) {
+      write(session.handle_line(line));
+    }
+    if (!vm.count("no-summary")) write({session.summary()});
+    return 0;
   }
-  if (!vm.count("no-summary")) std::cout << session.summary() << "\n" << std::flush;
+  dispatcher::LiveSession session(std::move(fleet), live_options);
+  while (!session.ended() && dispatcher::read_event_line(std::cin, line)) {
+    write(session.handle_line(line));
+  }
+  if (!vm.count("no-summary")) write({session.summary()});
   return 0;
 }
 

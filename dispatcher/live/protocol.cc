@@ -101,6 +101,12 @@ LiveSession::LiveSession(Fleet fleet, LiveOptions options)
 
 LiveSession::~LiveSession() = default;
 
+std::string LiveSession::number(std::string line) {
+  // {"n":7,...}: every line the server writes has its number, so that a bridge that gets lines
+  // again (after a restart) can tell which it has seen.
+  return fmt::format("{{\"n\":{},{}", ++written_, std::string_view(line).substr(1));
+}
+
 std::string LiveSession::error_reply(const std::string& field, const std::string& message,
                                      int column) const {
   Json j;
@@ -119,12 +125,12 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
   const auto first = line.find_first_not_of(" \t\r");
   if (first == std::string_view::npos || line[first] == '#') return out;
   if (ended_) {
-    out.push_back(error_reply("event", "the session has ended", 0));
+    out.push_back(number(error_reply("event", "the session has ended", 0)));
     return out;
   }
   if (line.size() > kMaxLineBytes) {
-    out.push_back(
-        error_reply("", fmt::format("the line is longer than {} bytes", kMaxLineBytes), 0));
+    out.push_back(number(
+        error_reply("", fmt::format("the line is longer than {} bytes", kMaxLineBytes), 0)));
     return out;
   }
   // Strict JSON first (yaml-cpp, which reads the fields, would accept more than JSON), within
@@ -137,17 +143,37 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
     };
     const auto parsed = nlohmann::json::parse(line, depth);
     if (!parsed.is_object()) {
-      out.push_back(error_reply("", "expected a JSON object per line", 1));
+      out.push_back(number(error_reply("", "expected a JSON object per line", 1)));
       return out;
     }
+    // Exactly once (docs/live.md, "Durable state"): a repeated `seq` is acknowledged only.
+    if (const auto seq = parsed.find("seq"); seq != parsed.end()) {
+      if (!seq->is_number_unsigned() || seq->get<std::uint64_t>() == 0) {
+        out.push_back(number(error_reply("seq", "expected a sequence number (an integer >= 1)", 0)));
+        return out;
+      }
+      const std::uint64_t n = seq->get<std::uint64_t>();
+      if (n <= last_seq_) {
+        Json ack;
+        ack["time"] = dispatcher_->now();
+        ack["command"] = "ack";
+        ack["seq"] = n;
+        ack["duplicate"] = true;
+        out.push_back(number(dump_line(ack)));
+        return out;
+      }
+      last_seq_ = n;  // answered now, whatever the answer
+    }
   } catch (const nlohmann::json::parse_error& e) {
-    out.push_back(error_reply("", std::string("not JSON: ") + e.what(), static_cast<int>(e.byte)));
+    out.push_back(
+        number(error_reply("", std::string("not JSON: ") + e.what(), static_cast<int>(e.byte))));
     return out;
   } catch (const nlohmann::json::exception& e) {  // a number out of range: 1e400
-    out.push_back(error_reply("", std::string("not a JSON line fleetplan reads: ") + e.what(), 0));
+    out.push_back(
+        number(error_reply("", std::string("not a JSON line fleetplan reads: ") + e.what(), 0)));
     return out;
   } catch (const TooDeep&) {
-    out.push_back(error_reply("", fmt::format("nested deeper than {} levels", kMaxDepth), 0));
+    out.push_back(number(error_reply("", fmt::format("nested deeper than {} levels", kMaxDepth), 0)));
     return out;
   }
   try {
@@ -170,6 +196,7 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
   }
   // Whatever the inputs so far made happen goes out, also after an error in a later field.
   for (const Command& c : dispatcher_->take_commands()) out.push_back(dump_line(command_json(c)));
+  for (std::string& o : out) o = number(std::move(o));
   return out;
 }
 
@@ -182,24 +209,24 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
   };
   const PlaceBook places{&map_, places_};
   if (event == "tick") {
-    root.expect_keys({"event", "time"});
+    root.expect_keys({"event", "time", "seq"});
     root.require("time");
     advance();
   } else if (event == "task") {
-    root.expect_keys({"event", "time", "task"});
+    root.expect_keys({"event", "time", "seq", "task"});
     release(root.require("task"), places, advance);
   } else if (event == "arrived") {
-    root.expect_keys({"event", "time", "robot", "task", "action"});
+    root.expect_keys({"event", "time", "seq", "robot", "task", "action"});
     const std::string robot = root.require("robot").text();
     advance();
     dispatcher_->arrived(robot);
   } else if (event == "finished") {
-    root.expect_keys({"event", "time", "robot", "task", "action"});
+    root.expect_keys({"event", "time", "seq", "robot", "task", "action"});
     const std::string robot = root.require("robot").text();
     advance();
     dispatcher_->finished(robot, optional_text(root, "task"), optional_text(root, "action"));
   } else if (event == "failed") {
-    root.expect_keys({"event", "time", "robot", "task", "action", "reason", "observed"});
+    root.expect_keys({"event", "time", "seq", "robot", "task", "action", "reason", "observed"});
     const std::string robot = root.require("robot").text();
     const std::string task = optional_text(root, "task"), action = optional_text(root, "action");
     // What the robot saw (the tray is not where the plan said): in the world before the task
@@ -216,7 +243,7 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
     if (planner_ && (!set.empty() || !clear.empty())) observe(set, clear);
     dispatcher_->failed(robot, optional_text(root, "reason"), task, action);
   } else if (event == "observe") {
-    root.expect_keys({"event", "time", "set", "clear"});
+    root.expect_keys({"event", "time", "seq", "set", "clear"});
     world("event");  // an error without one
     std::vector<planner::GroundAtom> set, clear;
     if (auto f = root.find("set")) set = facts_of(*f);
@@ -224,29 +251,29 @@ void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {
     advance();
     observe(set, clear);
   } else if (event == "world") {
-    root.expect_keys({"event", "time"});
+    root.expect_keys({"event", "time", "seq"});
     world("event");
     advance();
     out->push_back(world_reply());
   } else if (event == "robot_joined") {
-    root.expect_keys({"event", "time", "robot"});
+    root.expect_keys({"event", "time", "seq", "robot"});
     Robot robot = read_robot(root.require("robot"), places);
     advance();
     dispatcher_->robot_joined(std::move(robot));
   } else if (event == "robot_left") {
-    root.expect_keys({"event", "time", "robot", "reason"});
+    root.expect_keys({"event", "time", "seq", "robot", "reason"});
     const std::string robot = root.require("robot").text();
     const std::string reason = optional_text(root, "reason");
     advance();
     dispatcher_->robot_left(robot, reason.empty() ? "robot left" : reason);
   } else if (event == "position") {
-    root.expect_keys({"event", "time", "robot", "position"});
+    root.expect_keys({"event", "time", "seq", "robot", "position"});
     const std::string robot = root.require("robot").text();
     const Location at = read_place(root.require("position"), places);
     advance();
     dispatcher_->position(robot, at.point);
   } else if (event == "end") {
-    root.expect_keys({"event", "time"});
+    root.expect_keys({"event", "time", "seq"});
     advance();
     ended_ = true;
   } else {
@@ -374,7 +401,7 @@ std::string LiveSession::summary() {
         {"steps", check.steps}, {"goals", check.goals}, {"violations", violations}};
   }
   ended_ = true;
-  return dump_line(j);
+  return number(dump_line(j));
 }
 
 }  // namespace fleetplan::dispatcher

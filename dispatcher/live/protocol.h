@@ -13,6 +13,7 @@
 // A bad line never stops the session: it gets an error reply and the next line is read.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <istream>
 #include <memory>
@@ -50,6 +51,8 @@ class LiveSession {
   // starting with '#' are ignored. Never throws for bad input.
   std::vector<std::string> handle_line(std::string_view line);
   bool ended() const { return ended_; }  // after an `end` event
+  std::uint64_t last_seq() const { return last_seq_; }
+  std::uint64_t lines_written() const { return written_; }
   // The summary reply: tasks done, total wait (the paper's metric) and per-robot figures; with
   // a world, the execution check of the session (its steps replayed with the observations, as
   // after a simulated run) and the invariants. Ends the session.
@@ -65,6 +68,7 @@ class LiveSession {
   ReleasePlanner& world(const char* field) const;  // LiveError without a world
   std::string world_reply() const;
   std::string error_reply(const std::string& field, const std::string& message, int column) const;
+  std::string number(std::string line);  // the line with its number, "n", first
 
   Map map_;  // the fleet's map, owned here so that places stay valid
   std::map<std::string, Location> places_;
@@ -76,6 +80,8 @@ class LiveSession {
   void observe(const std::vector<planner::GroundAtom>& set,
                const std::vector<planner::GroundAtom>& clear);
   int line_number_ = 0;
+  std::uint64_t last_seq_ = 0;  // the highest `seq` answered
+  std::uint64_t written_ = 0;   // lines written (each one's "n")
   bool ended_ = false;
 };
 

@@ -7,3 +7,10 @@ fleetplan_add_test(serve_test
   SOURCES serve_test.cc
   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(serve_test fleetplan)
+# Durable state: the journal, restarts, and the crash test (the executable killed and restarted;
+# the generator and the harness are bench/live's).
+fleetplan_add_test(durable_test
+  SOURCES durable_test.cc ${PROJECT_SOURCE_DIR}/bench/live/live_session.cc
+          ${PROJECT_SOURCE_DIR}/bench/live/crash_harness.cc
+  LIBS fleetplan_live nlohmann_json::nlohmann_json Threads::Threads)
+add_dependencies(durable_test fleetplan)

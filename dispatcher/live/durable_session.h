@@ -1,0 +1,44 @@
+// `fleetplan serve --state PATH` (docs/live.md, "Durable state"): a LiveSession whose input
+// lines are journaled (journal.h) before their replies are written. Opened on an existing
+// journal it replays it - the session is deterministic given its lines, so it is then exactly
+// where it was: robots, tasks, holdings, agendas, the clock, the world, the line and reply
+// numbers, the last `seq`. It always says where it stands first - a `resumed` line (lines 0 on
+// a new state) - followed by the replies of the last journaled line again (they may not have
+// reached the bridge before the crash; a bridge skips the numbers it has seen).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dispatcher/live/journal.h"
+#include "dispatcher/live/protocol.h"
+
+namespace fleetplan::dispatcher {
+
+class DurableSession {
+ public:
+  // `fleet_text`: the fleet file's text, which the journal is bound to. Throws as Journal and
+  // LiveSession do.
+  DurableSession(Fleet fleet, LiveOptions options, const std::string& state_path,
+                 std::string_view fleet_text);
+
+  // The first lines to write: `resumed`, and the replies to the last journaled line again.
+  const std::vector<std::string>& resume_lines() const { return resume_; }
+  // Journals the line (durable when this returns), then answers it.
+  std::vector<std::string> handle_line(std::string_view line);
+  std::string summary() { return session_->summary(); }
+  bool ended() const { return session_->ended(); }
+  LiveSession& session() { return *session_; }
+  std::size_t replayed() const { return replayed_; }
+
+ private:
+  Journal journal_;
+  std::unique_ptr<LiveSession> session_;
+  std::vector<std::string> resume_;
+  std::size_t replayed_ = 0;
+};
+
+}  // namespace fleetplan::dispatcher
