@@ -1,18 +1,131 @@
-// bench_live: the crash test of `fleetplan serve --state` (crash_harness.h) at benchmark size -
-// a generated session of --tasks tasks (robots leaving, rejoining and failing actions), the
-// server killed with SIGKILL at --kills random points and restarted each time; a line per
-// session, then the totals. Exit 1 when a reply is missing, differs or is extra.
+// bench_live: `fleetplan serve` under test.
+// - The crash test of `--state` (crash_harness.h) at benchmark size: a generated session of
+//   --tasks tasks (robots leaving, rejoining and failing actions), the server killed with
+//   SIGKILL at --kills random points and restarted each time; a line per session, then the
+//   totals. Exit 1 when a reply is missing, differs or is extra.
+// - --load: a generated session with a position update for every robot every --tick minutes,
+//   replayed through the server as fast as it reads (or at --rate events/s), without and with
+//   --state: events per second, the time from an event written to its last reply read (median,
+//   99th percentile; the events that have replies), resident memory over the run.
 #include <fmt/format.h>
 
 #include <boost/program_options.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
 #include <iostream>
 
 #include "bench/common/command_line.h"
 #include "bench/live/crash_harness.h"
+#include "bench/live/server_process.h"
 
 namespace po = boost::program_options;
 using namespace fleetplan::bench;
+
+namespace {
+
+double quantile(std::vector<double> xs, double q) {
+  if (xs.empty()) return 0;
+  std::sort(xs.begin(), xs.end());
+  return xs[std::min(xs.size() - 1, static_cast<std::size_t>(q * (xs.size() - 1) + 0.5))];
+}
+
+struct LoadRun {
+  double seconds = 0, events_per_second = 0, p50_ms = 0, p99_ms = 0;
+  long rss_first_kb = 0, rss_max_kb = 0, rss_last_kb = 0;
+  bool complete = false;
+};
+
+LoadRun replay(const std::string& binary, const GeneratedSession& session, const std::string& dir,
+               bool state, double rate) {
+  using Clock = ServerProcess::Clock;
+  std::filesystem::create_directories(dir);
+  const std::string fleet = dir + "/fleet.yaml", journal = dir + "/load.journal";
+  std::ofstream(fleet) << session.fleet;
+  std::filesystem::remove(journal);
+  std::vector<std::string> args{"serve"};
+  if (state) args.insert(args.end(), {"--state", journal});
+  args.push_back(fleet);
+  ServerProcess server(binary, args);
+  std::atomic<bool> done{false};
+  std::vector<long> rss;
+  std::thread sampler([&] {
+    while (!done) {
+      rss.push_back(server.resident_kb());
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  std::vector<Clock::time_point> sent(session.lines.size());
+  const auto t0 = Clock::now();
+  for (std::size_t k = 0; k < session.lines.size(); ++k) {
+    if (rate > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(k / rate));
+    if (!server.write(session.lines[k])) break;
+    sent[k] = Clock::now();
+  }
+  server.close_and_wait();
+  done = true;
+  sampler.join();
+  LoadRun out;
+  const auto& lines = server.lines();
+  const auto& times = server.times();
+  const std::size_t first = state ? 1 : 0;  // `resumed`
+  std::vector<double> latency;
+  std::size_t r = first;
+  for (std::size_t k = 0; k < session.lines.size() && r <= lines.size(); ++k) {
+    r += static_cast<std::size_t>(session.replies_of[k]);
+    if (session.replies_of[k] > 0 && r <= lines.size()) {
+      latency.push_back(std::chrono::duration<double>(times[r - 1] - sent[k]).count());
+    }
+  }
+  out.complete = lines.size() == first + session.replies.size();
+  const auto end = times.empty() ? Clock::now() : times.back();
+  out.seconds = std::chrono::duration<double>(end - t0).count();
+  out.events_per_second = session.lines.size() / std::max(1e-9, out.seconds);
+  out.p50_ms = 1e3 * quantile(latency, 0.5);
+  out.p99_ms = 1e3 * quantile(latency, 0.99);
+  rss.erase(std::remove(rss.begin(), rss.end(), 0L), rss.end());
+  if (!rss.empty()) {
+    out.rss_first_kb = rss.front();
+    out.rss_max_kb = *std::max_element(rss.begin(), rss.end());
+    out.rss_last_kb = rss.back();
+  }
+  return out;
+}
+
+int run_load(const std::string& binary, const LiveSessionOptions& options, std::uint64_t seed,
+             const std::string& dir, double rate) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const GeneratedSession session = generate_live_session(seed, options);
+  const double generation =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t positions = 0;
+  for (const std::string& line : session.lines) positions += line.find("\"position\"") != std::string::npos;
+  std::cout << fmt::format(
+      "session: {} robots, {} tasks ({} done), {} events ({} position updates, every {} min); "
+      "generated in process in {:.1f} s ({:.0f} events/s)\n\n",
+      options.robots, options.tasks, session.tasks_done, session.lines.size(), positions,
+      options.position_tick, generation, session.lines.size() / generation);
+  std::cout << fmt::format("{:<10} {:>10} {:>9} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n",
+                           "serve", "events", "seconds", "events/s", "p50 ms", "p99 ms",
+                           "RSS first", "RSS max", "RSS last");
+  bool complete = true;
+  for (const bool state : {false, true}) {
+    const LoadRun run = replay(binary, session, dir, state, rate);
+    complete = complete && run.complete;
+    std::cout << fmt::format(
+        "{:<10} {:>10} {:>9.2f} {:>12.0f} {:>10.3f} {:>10.3f} {:>8} MB {:>7} MB {:>7} MB{}\n",
+        state ? "--state" : "plain", session.lines.size(), run.seconds, run.events_per_second,
+        run.p50_ms, run.p99_ms, run.rss_first_kb / 1024, run.rss_max_kb / 1024,
+        run.rss_last_kb / 1024, run.complete ? "" : "  (replies missing)");
+  }
+  return complete ? 0 : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   int sessions = 1, kills = 100;
@@ -29,11 +142,23 @@ int main(int argc, char** argv) {
       "tasks", po::value(&session.tasks)->default_value(session.tasks), "tasks per session")(
       "robots", po::value(&session.robots)->default_value(session.robots), "robots")(
       "binary", po::value(&binary)->default_value(binary), "the fleetplan executable")(
-      "dir", po::value(&dir)->default_value(dir), "where the fleet and state files go");
+      "dir", po::value(&dir)->default_value(dir), "where the fleet and state files go")(
+      "load", "the load benchmark instead of the crash test")(
+      "tick", po::value(&session.position_tick)->default_value(1.0),
+      "--load: minutes between two position updates of every robot")(
+      "gap", po::value(&session.mean_gap)->default_value(session.mean_gap),
+      "mean minutes between two task releases")(
+      "side", po::value(&session.side)->default_value(session.side), "the map is side x side")(
+      "rate", po::value<double>()->default_value(0),
+      "--load: events per second written (0: as fast as the server reads)");
   po::variables_map vm;
   if (const int code = parse_command_line(argc, argv, options, "bench_live", vm); code >= 0) {
     return code;
   }
+  if (vm.count("load")) {
+    return run_load(binary, session, first_seed, dir, vm["rate"].as<double>());
+  }
+  session.position_tick = 0;  // the crash test's sessions have no position updates
   int bad = 0, total_kills = 0, torn = 0;
   std::size_t replies = 0;
   double seconds = 0;

@@ -58,23 +58,29 @@ class Recorder {
         ++finish_[p.robot];
       }
       now_ = std::max(now_, p.time);
+      if (p.kind == 0 && p.event["event"] == "positions") {
+        // Every robot in service says where it is (where it last arrived).
+        for (const RobotSpec& r : robots_) {
+          if (gone_[r.name]) continue;
+          Json position{{"event", "position"}, {"robot", r.name}, {"time", now_},
+                        {"position", at_.count(r.name) ? at_[r.name] : r.joined["position"]}};
+          position["seq"] = static_cast<std::uint64_t>(out.lines.size() + 1);
+          out.lines.push_back(position.dump());
+          std::vector<std::string> replies = session.handle_line(out.lines.back());
+          out.replies_of.push_back(static_cast<int>(replies.size()));
+          for (std::string& reply : replies) answer(reply, out);
+        }
+        if (!queue_.empty()) push(now_ + options_.position_tick, p.event);
+        continue;
+      }
       Json event = p.event;
       event["time"] = now_;
       event["seq"] = static_cast<std::uint64_t>(out.lines.size() + 1);
       const std::string line = event.dump();
       out.lines.push_back(line);
-      if (options_.positions && p.kind == 0 && p.event["event"] == "task") {
-        // Position updates at every release: a load a real bridge adds.
-        for (const RobotSpec& r : robots_) {
-          if (gone_[r.name]) continue;
-          Json position{{"event", "position"}, {"robot", r.name}, {"time", now_},
-                        {"position", r.joined["position"]}};
-          position["seq"] = static_cast<std::uint64_t>(out.lines.size() + 1);
-          out.lines.push_back(position.dump());
-          for (std::string& reply : session.handle_line(out.lines.back())) answer(reply, out);
-        }
-      }
-      for (std::string& reply : session.handle_line(line)) answer(reply, out);
+      std::vector<std::string> replies = session.handle_line(line);
+      out.replies_of.push_back(static_cast<int>(replies.size()));
+      for (std::string& reply : replies) answer(reply, out);
     }
     out.replies.push_back(session.summary());
     out.tasks_done = Json::parse(out.replies.back())["tasks_done"].get<int>();
@@ -107,6 +113,7 @@ class Recorder {
   }
 
   void schedule_tasks() {
+    if (options_.position_tick > 0) push(options_.position_tick, {{"event", "positions"}});
     double t = 0;
     std::exponential_distribution<double> gap(1.0 / options_.mean_gap);
     for (int k = 1; k <= options_.tasks; ++k) {
@@ -138,6 +145,7 @@ class Recorder {
     const double t = c.value("time", now_);
     const std::string what = c.value("task", "") + "/" + c.value("action", "");
     if (command == "goto") {
+      at_[robot] = c["at"];  // where it will stand
       arrival_for_[robot] = what;
       const long token = ++arrival_[robot];
       push(t + uniform(0.5, 3), {{"event", "arrived"}, {"robot", robot}}, robot, 1, token);
@@ -175,6 +183,7 @@ class Recorder {
   std::map<std::string, long> arrival_, finish_;
   std::map<std::string, std::string> arrival_for_, finish_for_;  // "task/action" of each
   std::map<std::string, bool> gone_;
+  std::map<std::string, Json> at_;  // where each robot last went
   double now_ = 0;
   long order_ = 0;
 };

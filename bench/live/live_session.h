@@ -19,13 +19,14 @@ struct LiveSessionOptions {
   double leave_probability = 0.02;  // per task release: a robot leaves (and rejoins later)
   double failure_probability = 0.05;  // of a start: the robot reports failed instead
   double side = 40;               // the map is side x side
-  bool positions = false;         // a position update for every robot at every release
+  double position_tick = 0;       // > 0: a position update for every robot every this many minutes
 };
 
 struct GeneratedSession {
   std::string fleet;                // the fleet file's text (YAML)
   std::vector<std::string> lines;   // the events, in order, each with its seq
   std::vector<std::string> replies;  // the server's replies to them, and the summary
+  std::vector<int> replies_of;      // per line: how many replies it got
   int tasks_done = 0;
 };
 

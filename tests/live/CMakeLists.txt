@@ -12,5 +12,6 @@ add_dependencies(serve_test fleetplan)
 fleetplan_add_test(durable_test
   SOURCES durable_test.cc ${PROJECT_SOURCE_DIR}/bench/live/live_session.cc
           ${PROJECT_SOURCE_DIR}/bench/live/crash_harness.cc
+          ${PROJECT_SOURCE_DIR}/bench/live/server_process.cc
   LIBS fleetplan_live nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(durable_test fleetplan)
