@@ -1,6 +1,6 @@
 // Positions and the map robots move on.
 //
-// METHOD.md, "Decisions": robots move in straight lines at `speed` units per minute (Euclidean
+// docs/method.md, "Decisions": robots move in straight lines at `speed` units per minute (Euclidean
 // distance) unless the scenario gives a waypoint road map; then they move along shortest paths
 // of the road map (Boost.Graph, see road_map.h) and every location must be a waypoint.
 #pragma once

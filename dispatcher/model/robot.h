@@ -1,6 +1,6 @@
 // A robot of the fleet: what it can do, where it is, how fast it moves.
 //
-// The paper's Robot = <C, S, V> (METHOD.md, "Model"): C is `capabilities` (each with a
+// The paper's Robot = <C, S, V> (docs/method.md, "Model"): C is `capabilities` (each with a
 // suitability c in (0, 1]); S is the position, the availability flag and the actions it takes
 // part in (kept by the simulator, see sim/); V, its values for actions, is computed by the
 // policies from eq. 9.
@@ -30,9 +30,9 @@ enum class Availability {
   kInEmergency,  // executing (or travelling to) an action of an emergency task
 };
 
-// METHOD.md: "A is one of Available (no action, or waiting), InNormal (executing an action of a
-// normal task), InEmergency (executing an action of an emergency task)". Travelling to an action
-// counts as working on it: the robot is committed to that action's task.
+// docs/method.md: "A is one of Available (no action, or waiting), InNormal (executing an action
+// of a normal task), InEmergency (executing an action of an emergency task)". Travelling to an
+// action counts as working on it: the robot is committed to that action's task.
 Availability availability(RobotState state, int current_priority);
 
 const char* to_string(RobotState state);

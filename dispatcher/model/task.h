@@ -1,10 +1,11 @@
 // Tasks and their action graphs.
 //
 // The paper's Task = <TaskID, Actions, ReleaseTime, Deadline, Description, Priority>, and
-// action = <capability, location> (METHOD.md, "Model"), plus what execution needs: a duration
-// (execution time at the location; travel is extra), a binding group (actions of one task that
-// name the same abstract robot in the plan must go to one physical robot), and ordering edges.
-// Until the end-to-end issue produces action graphs from plans, scenarios give them directly.
+// action = <capability, location> (docs/method.md, "Model"), plus what execution needs: a
+// duration (execution time at the location; travel is extra), a binding group (actions of one
+// task that name the same abstract robot in the plan must go to one physical robot), and
+// ordering edges. Scenarios give action graphs directly, or as PDDL whose plans become them
+// (decompose/).
 #pragma once
 
 #include <limits>
@@ -25,8 +26,9 @@ struct Action {
   double duration = 0;         // minutes of execution at the location
   std::string binding_group;   // empty: none; same non-empty group = same robot
   std::string robot_type;      // abstract robot type from the plan (informative); may be empty
-  // The abstract robot (plan object) the action binds to, e.g. "robot_1"; may be empty. A plan
-  // made again after a failure gives its steps to the robot that played that role before. Other actions of the task with the same actor are that robot's steps.
+  // The abstract robot (plan object) the action binds to, e.g. "robot_1"; may be empty. The
+  // task's other actions with the same actor are that robot's steps; a plan made again after a
+  // failure gives its steps to the robot that played that role before.
   std::string actor;
   // Temporal plans: other abstract robots of the plan that must stay at the action's location
   // while it runs (IROS `wait_load_at_machine ?r ?h ?m`: ?h). The robot that did the actor's

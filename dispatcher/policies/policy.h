@@ -1,7 +1,7 @@
 // Allocation policies: who gets which action in one allocation round.
 //
 // The simulator (sim/) decides WHEN a round runs (every task release and action completion,
-// METHOD.md) and WHAT is on offer (released actions nobody holds; a binding group is offered
+// docs/method.md) and WHAT is on offer (released actions nobody holds; a binding group is offered
 // as its first action, see sim/simulator.h). It hands the policy a RoundProblem: the offered
 // actions, the robots that may take part, the two matrices eq. 9 needs (suitability c_ij and
 // distance d_ij), and the times a time-aware policy needs (when each robot could be at each

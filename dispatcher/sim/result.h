@@ -86,7 +86,7 @@ struct TaskOutcome {
 
 struct RobotMetrics {
   std::string robot;
-  double wait = 0;  // at an action's location, waiting for a predecessor (METHOD.md)
+  double wait = 0;  // at an action's location, waiting for a predecessor (docs/method.md)
   double travel = 0;
   double busy = 0;  // executing
   double idle = 0;  // makespan - wait - travel - busy - down

@@ -234,7 +234,7 @@ int Engine::allocation_round() {
     const int r = problem.robots[i].robot;
     for (int j = 0; j < m; ++j) {
       const int id = problem.actions[j].id;
-      // A waiting robot may serve another action and come back (METHOD.md) - one it can start
+      // A waiting robot may serve another action and come back (docs/method.md) - one it can start
       // on arrival. Taking one that must wait too would only park it elsewhere, holding work
       // other robots could do.
       if (waiting[i] && !ready(id)) continue;

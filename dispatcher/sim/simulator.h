@@ -1,4 +1,4 @@
-// Discrete-event simulation of a scenario under an allocation policy (METHOD.md).
+// Discrete-event simulation of a scenario under an allocation policy (docs/method.md).
 //
 // Time is in simulated minutes. Events: task releases, departures, arrivals, starts,
 // completions, preemptions, resumptions. An allocation round runs after every batch of
@@ -30,7 +30,7 @@
 //   wait bar of that action) until the action ends; the action starts only when it stands there.
 //   The action and that step are separated (two robots).
 // - A waiting robot takes part in rounds (it is Available) but only for ready actions: it may
-//   serve another action and come back (METHOD.md); taking one that must wait as well would
+//   serve another action and come back (docs/method.md); taking one that must wait as well would
 //   only park it elsewhere while holding work that others could do.
 // - An executing robot switches only for a ready emergency action (preemption): its normal
 //   action is paused with its remaining duration and resumed later at its location. An

@@ -7,7 +7,7 @@
 namespace fleetplan::dispatcher {
 namespace {
 
-// METHOD.md: Available = no action or waiting; InNormal / InEmergency = executing (or
+// docs/method.md: Available = no action or waiting; InNormal / InEmergency = executing (or
 // travelling to) an action of a normal / emergency task.
 TEST(AvailabilityTest, FollowsMethod) {
   EXPECT_EQ(availability(RobotState::kIdle, 1), Availability::kAvailable);

@@ -1,13 +1,13 @@
 // The paper's two experiments (section 6) as Scenario values, with its qualitative outcomes.
 //
-// Experiment 1 (section 6.1, METHOD.md): TurtleBot2 #1 (-4,0), #2 (-6,1), UR5 #1 (0.5,1.8),
+// Experiment 1 (section 6.1, docs/method.md): TurtleBot2 #1 (-4,0), #2 (-6,1), UR5 #1 (0.5,1.8),
 // UR5 #2 (-7.8,-1.5), the can at (1.2,1.8). Task 1 (normal, at 0): a TurtleBot drives to the
 // conveyor (1.2,1.0) [to_conveyor, 0 min], UR5 picks the can onto it [pick, 6 min], the same
 // TurtleBot carries it away [carry, 4 min, starting at the conveyor]; to_conveyor and carry are
 // one binding group. Task 2 (emergency, at 6 while the pick runs): a TurtleBot drives to
 // (-1,3) [go, 1 min]. Speed 1 unit/min, UR5 reach 1.5, price_base 20.
 //
-// Experiment 2 (section 6.2, table 2): 10x10 map, robots as METHOD.md reads them; releases are
+// Experiment 2 (section 6.2, table 2): 10x10 map, robots as docs/method.md reads them; releases are
 // minutes after 09:00; two-action tasks are a pick then a move depending on it; tasks 3 and 5
 // give one location and one duration, used for both actions. Reach 1.5, price_base 20 (so
 // that eq. 9 is positive across the map), suitability 1. The paper gives no speed: 2.5 units/min
@@ -111,7 +111,7 @@ TEST(PaperExperimentsTest, Experiment2AuctionWaitsMuchLessThanGreedy) {
   EXPECT_LT(auction.metrics.total_wait, 0.5 * greedy.metrics.total_wait);
   // The paper's example: TurtleBot #1 waits at task 1's move when task 2 arrives; the auction
   // gives task 2 to it. Greedy cannot (it is locked) - it gives it to the nearest free robot,
-  // the Fetch here (the paper names TurtleBot #2; with METHOD.md's coordinates the Fetch is
+  // the Fetch here (the paper names TurtleBot #2; with docs/method.md's coordinates the Fetch is
   // nearer to (8,10)).
   EXPECT_EQ(outcome(auction, "2", "move").robot, "turtlebot1");
   EXPECT_NE(outcome(greedy, "2", "move").robot, "turtlebot1");
