@@ -4,5 +4,6 @@ if(TARGET fleetplan_pddl AND TARGET fleetplan_ground)
   target_link_libraries(bench_ground PRIVATE fleetplan::planner Boost::program_options
                         spdlog::spdlog nlohmann_json::nlohmann_json fleetplan_warnings)
   target_compile_definitions(bench_ground PRIVATE
-    FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    FLEETPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

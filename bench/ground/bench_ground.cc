@@ -100,15 +100,16 @@ std::string ratio_text(double r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string shared = FLEETPLAN_SHARED_DIR;
+  const std::string baselines = std::string(FLEETPLAN_SOURCE_DIR) + "/bench/baselines";
   std::string suite, baseline, benchmarks, filter, tsv_out, json_out;
   po::options_description options("bench_ground options");
   options.add_options()("help,h", "this help")(
-      "suite", po::value(&suite)->default_value(shared + "/baselines/suite.tsv"), "suite file")(
-      "baseline", po::value(&baseline)->default_value(shared + "/baselines/fd-lama.tsv"),
-      "Fast Downward results")("benchmarks",
-                               po::value(&benchmarks)->default_value(shared + "/benchmarks"),
-                               "folder the suite's paths are relative to")(
+      "suite", po::value(&suite)->default_value(baselines + "/suite.tsv"), "suite file")(
+      "baseline", po::value(&baseline)->default_value(baselines + "/fd-lama.tsv"),
+      "Fast Downward results")(
+      "benchmarks",
+      po::value(&benchmarks)->default_value(std::string(FLEETPLAN_SHARED_DIR) + "/benchmarks"),
+      "the IPC domains' folder the suite's paths are relative to")(
       "domain", po::value(&filter)->default_value(""), "only domains containing this")(
       "keep-irrelevant", "do not remove irrelevant operators")(
       "no-mutex", "no invariant synthesis, no mutex pruning (GroundOptions::mutex_pruning)")(

@@ -69,13 +69,19 @@ int main(int argc, char** argv) {
   int memory_limit = 8192, per_domain = 0;
   std::vector<std::string> only_domains;
   po::options_description options("bench_plan options");
-  options.add_options()("help,h", "show this help")("suite", po::value(&suite_file),
-                                                    "suite file (format of baselines/suite.tsv)")(
-      "benchmarks", po::value(&benchmarks), "benchmarks folder (default: SUITE/../../benchmarks)")(
+  const std::string baselines = std::string(FLEETPLAN_SOURCE_DIR) + "/bench/baselines";
+  suite_file = baselines + "/suite.tsv";
+  benchmarks = std::string(FLEETPLAN_SHARED_DIR) + "/benchmarks";
+  options.add_options()("help,h", "show this help")(
+      "suite", po::value(&suite_file)->default_value(suite_file),
+      "suite file (the columns of bench/baselines/suite.tsv)")(
+      "benchmarks", po::value(&benchmarks)->default_value(benchmarks),
+      "the IPC domains' folder the suite's paths are relative to")(
       "config", po::value(&config)->default_value(config), "fleetplan search configuration")(
       "time-limit", po::value(&time_limit)->default_value(time_limit), "seconds per instance")(
       "memory-limit", po::value(&memory_limit)->default_value(memory_limit), "MB per instance")(
-      "baseline", po::value(&baseline_file), "baseline TSV to compare with (e.g. fd-lama.tsv)")(
+      "baseline", po::value(&baseline_file),
+      "baseline TSV to compare with (e.g. bench/baselines/fd-lama.tsv)")(
       "output", po::value(&output_file), "write our rows as TSV here")(
       "per-domain", po::value(&per_domain)->default_value(0),
       "only the first N instances of each domain (0: all)")(
@@ -98,12 +104,11 @@ int main(int argc, char** argv) {
         fleetplan::bench::read_results(baseline_file));
     return 0;
   }
-  if (suite_file.empty()) {
-    std::cerr << "bench_plan: --suite is required\n" << options << "\n";
+  if (!fs::is_directory(benchmarks)) {
+    std::cerr << "bench_plan: no benchmarks folder '" << benchmarks
+              << "' (give a copy of the IPC domains with --benchmarks DIR)\n";
     return 2;
   }
-  if (benchmarks.empty())
-    benchmarks = (fs::path(suite_file).parent_path() / "../benchmarks").string();
   if (fleetplan_binary.empty()) {
     fleetplan_binary = (fs::read_symlink("/proc/self/exe").parent_path() / "fleetplan").string();
   }

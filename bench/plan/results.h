@@ -1,5 +1,5 @@
 // Result rows of the planning benchmark, in the columns of the Fast Downward baselines
-// (/work/shared/baselines/fd-lama.tsv), and the comparison of a run with a baseline.
+// (bench/baselines/fd-lama.tsv), and the comparison of a run with a baseline.
 #pragma once
 
 #include <iosfwd>

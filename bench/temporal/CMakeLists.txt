@@ -7,5 +7,6 @@ target_link_libraries(bench_temporal PRIVATE
   Boost::program_options nlohmann_json::nlohmann_json spdlog::spdlog fleetplan_warnings)
 target_include_directories(bench_temporal PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_temporal PRIVATE
-  FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  FLEETPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_temporal fleetplan)

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
       "the benchmarks-temporal folder")(
       "reference", po::value(&reference_file),
       "reference TSV: the instance list and the figures compared with (default: "
-      "BENCHMARKS/optic.tsv)")("time-limit", po::value(&time_limit)->default_value(time_limit),
+      "bench/baselines/optic.tsv)")("time-limit", po::value(&time_limit)->default_value(time_limit),
                                "seconds per instance")(
       "output", po::value(&output_file), "write our rows as TSV here (optic.tsv's columns)")(
       "json", po::value(&json_file), "write our rows as JSON here")(
@@ -85,7 +85,9 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   const int parsed = fleetplan::bench::parse_command_line(argc, argv, options, "bench_temporal", vm);
   if (parsed >= 0) return parsed;
-  if (reference_file.empty()) reference_file = benchmarks + "/optic.tsv";
+  if (reference_file.empty()) {
+    reference_file = std::string(FLEETPLAN_SOURCE_DIR) + "/bench/baselines/optic.tsv";
+  }
   std::vector<TemporalRow> reference;
   try {
     reference = fleetplan::bench::read_temporal_results(reference_file);

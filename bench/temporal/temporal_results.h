@@ -1,5 +1,5 @@
 // Result rows of the temporal benchmark, in the columns of OPTIC's reference file
-// (/work/shared/benchmarks-temporal/optic.tsv), the instance list taken from it, and the
+// (bench/baselines/optic.tsv), the instance list taken from it, and the
 // per-domain comparison with it.
 #pragma once
 

@@ -63,11 +63,12 @@ std::vector<Instance> repository_instances() {
   return out;
 }
 
-// The first instance of every domain of ../shared/baselines/suite.tsv (the suite lists a
-// domain's instances by size); a placeholder when ../shared is absent, so the skip shows.
+// The first instance of every domain of bench/baselines/suite.tsv (the suite lists a domain's
+// instances by size, under ../shared/benchmarks); a placeholder when ../shared is absent, so
+// the skip shows.
 std::vector<Instance> shared_instances() {
   const fs::path shared = FLEETPLAN_SHARED_DIR;
-  std::ifstream in(shared / "baselines" / "suite.tsv");
+  std::ifstream in(fs::path(FLEETPLAN_SOURCE_DIR) / "bench" / "baselines" / "suite.tsv");
   std::vector<Instance> out;
   std::map<std::string, bool> seen;
   std::string line;

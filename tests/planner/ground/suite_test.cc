@@ -1,4 +1,4 @@
-// Grounds the instances of the shared benchmark suite (../shared/baselines/suite.tsv) and
+// Grounds the instances of the benchmark suite (bench/baselines/suite.tsv, ../shared's files) and
 // checks them against Fast Downward's results (fd-lama.tsv): operator counts within 10%, and
 // every plan Fast Downward found (VAL-validated) replays on our ground task with its cost.
 //
@@ -55,14 +55,17 @@ struct Reference {
   double ops = -1, cost = -1;
 };
 
+// The reference figures are the repository's copy; the instances are ../shared's.
+const fs::path kBaselines = fs::path(FLEETPLAN_SOURCE_DIR) / "bench" / "baselines";
+
 class Suite : public ::testing::Test {
  protected:
   void SetUp() override {
     shared_ = FLEETPLAN_SHARED_DIR;
-    if (!fs::exists(shared_ / "baselines" / "suite.tsv")) {
+    if (!fs::exists(shared_ / "benchmarks")) {
       GTEST_SKIP() << "no shared benchmark data at " << shared_;
     }
-    for (const auto& r : read_tsv(shared_ / "baselines" / "fd-lama.tsv")) {
+    for (const auto& r : read_tsv(kBaselines / "fd-lama.tsv")) {
       if (r.size() < 10) continue;
       auto number = [](const std::string& s) {
         return s.empty() || s == "-" ? -1.0 : std::stod(s);
@@ -74,7 +77,7 @@ class Suite : public ::testing::Test {
   template <typename F>
   void for_each_instance(F&& check) {
     int grounded = 0;
-    for (const auto& row : read_tsv(shared_ / "baselines" / "suite.tsv")) {
+    for (const auto& row : read_tsv(kBaselines / "suite.tsv")) {
       const auto it = reference_.find(row[2]);
       if (it == reference_.end() || it->second.ops < 0 || it->second.ops > kMaxOperators) continue;
       SCOPED_TRACE(row[2]);

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 const fs::path kShared = FLEETPLAN_SHARED_DIR;
 
 TEST(PddlBenchmarks, EverySuiteInstanceBuilds) {
-  const fs::path suite = kShared / "baselines" / "suite.tsv";
-  if (!fs::exists(suite)) GTEST_SKIP() << "no shared data at " << kShared;
+  const fs::path suite = fs::path(FLEETPLAN_SOURCE_DIR) / "bench" / "baselines" / "suite.tsv";
+  if (!fs::exists(kShared / "benchmarks")) GTEST_SKIP() << "no shared data at " << kShared;
   std::ifstream in(suite);
   std::string line;
   std::getline(in, line);  // header

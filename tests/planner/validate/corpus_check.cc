@@ -27,7 +27,8 @@ void check_plan_file(const std::string& domain_file, const std::string& problem_
 std::vector<SuiteInstance> suite_with_plans(const std::string& shared_dir) {
   namespace fs = std::filesystem;
   std::vector<SuiteInstance> out;
-  std::ifstream in(shared_dir + "/baselines/suite.tsv");
+  if (!fs::is_directory(shared_dir + "/baselines/plans")) return out;
+  std::ifstream in(std::string(FLEETPLAN_SOURCE_DIR) + "/bench/baselines/suite.tsv");
   if (!in) return out;
   std::string line;
   std::getline(in, line);  // header: domain, domain_file, problem_file
