@@ -96,4 +96,9 @@ struct Diagnostic {
   std::string format() const { return format_diagnostic(where, "warning", message); }
 };
 
+// The whole file as text, byte for byte: the one file reader of the project. Throws FileError
+// at `path` - "no such file", "is a directory", or the system's reason; with `what` (e.g.
+// "scenario") the message is "cannot read scenario '<path>': <reason>".
+std::string read_text_file(const std::string& path, const std::string& what = {});
+
 }  // namespace fleetplan::planner

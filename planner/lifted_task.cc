@@ -1,8 +1,16 @@
 #include "planner/lifted_task.h"
 
+#include <cctype>
+
 #include <algorithm>
 
 namespace fleetplan::planner {
+
+std::string lower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
 
 namespace {
 template <typename T>

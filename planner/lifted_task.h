@@ -21,11 +21,15 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/errors.h"
 
 namespace fleetplan::planner {
+
+// PDDL is case-insensitive: every name is kept in this form (the project's one lower-caser).
+std::string lower(std::string_view text);
 
 struct Type {
   std::string name;

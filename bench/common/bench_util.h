@@ -2,6 +2,8 @@
 // limit, and reading and writing TSV figures ("-" for an absent one).
 #pragma once
 
+#include "planner/errors.h"
+
 #include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -65,9 +67,13 @@ inline int run_child(const std::vector<std::string>& argv, const std::string& lo
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// A file the runner expects but may be missing (a run's log): its text, or empty.
 inline std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  try {
+    return planner::read_text_file(path);
+  } catch (const planner::FileError&) {
+    return {};
+  }
 }
 
 inline std::vector<std::string> split_tabs(const std::string& line) {

@@ -4,7 +4,8 @@ add_executable(bench_temporal
   temporal_results.cc
 )
 target_link_libraries(bench_temporal PRIVATE
-  Boost::program_options nlohmann_json::nlohmann_json spdlog::spdlog fleetplan_warnings)
+  fleetplan_planner_core Boost::program_options nlohmann_json::nlohmann_json spdlog::spdlog
+  fleetplan_warnings)
 target_include_directories(bench_temporal PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_temporal PRIVATE
   FLEETPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

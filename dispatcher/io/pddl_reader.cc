@@ -19,11 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
+using planner::lower;
 
 // Paths in a scenario are relative to the scenario's folder.
 std::string resolve(const std::string& scenario_file, const std::string& path) {

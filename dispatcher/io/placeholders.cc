@@ -11,11 +11,7 @@ namespace fleetplan::dispatcher {
 
 namespace {
 
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
+using planner::lower;
 
 // Where `keyword` ("(:init") starts outside comments, case-insensitively, allowing blanks
 // between the parenthesis and the keyword; npos when absent. *end: just after the keyword.

@@ -309,18 +309,7 @@ PlanningScenario read_planning_scenario(std::string_view text, const std::string
 namespace {
 
 std::string read_scenario_text(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw planner::FileError({path, 0, 0, ""}, "cannot read scenario '" + path + "': a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw planner::FileError({path, 0, 0, ""},
-                             "cannot read scenario '" + path + "': " + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return planner::read_text_file(path, "scenario");
 }
 
 }  // namespace

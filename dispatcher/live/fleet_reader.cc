@@ -2,12 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "dispatcher/io/scenario_error.h"
 #include "dispatcher/io/scenario_reader.h"
@@ -87,20 +82,7 @@ Fleet read_fleet(std::string_view text, const std::string& file_name) {
 }
 
 Fleet read_fleet_file(const std::string& path) {
-  // An ifstream opens a directory on Linux and reads nothing: say what it is instead of "empty".
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw planner::FileError({path, 0, 0, ""},
-                             "cannot read fleet file '" + path + "': a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw planner::FileError({path, 0, 0, ""},
-                             "cannot read fleet file '" + path + "': " + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_fleet(text.str(), path);
+  return read_fleet(planner::read_text_file(path, "fleet file"), path);
 }
 
 }  // namespace fleetplan::dispatcher

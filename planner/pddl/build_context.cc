@@ -53,12 +53,6 @@ const std::map<std::string, std::vector<std::string>>& known_requirements() {
 
 }  // namespace
 
-std::string lower(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 BuildContext::BuildContext(LiftedTask& built, const FrontEndOptions& options,
                            std::vector<Diagnostic>* warnings)
     : task(built), options_(options), warnings_(warnings) {}

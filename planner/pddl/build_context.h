@@ -21,7 +21,6 @@ namespace fleetplan::planner::pddl {
 
 using Node = boost::spirit::x3::position_tagged;
 
-std::string lower(std::string_view text);
 
 class BuildContext {
  public:

@@ -11,19 +11,7 @@
 
 namespace fleetplan::planner::pddl {
 
-std::string read_file(const std::string& path) {
-  SourceLocation where;
-  where.file = path;
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw FileError(where, "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw FileError(where, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(where, "cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError(where, "cannot be read");
-  return std::move(text).str();
-}
+std::string read_file(const std::string& path) { return read_text_file(path); }
 
 LiftedTask build_task(const ast::Domain& domain, const ast::Problem& problem,
                       const FrontEndOptions& options, std::vector<Diagnostic>* warnings) {

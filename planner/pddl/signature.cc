@@ -1,17 +1,13 @@
 #include "planner/pddl/signature.h"
 
+#include "planner/lifted_task.h"
+
 #include <algorithm>
 #include <cctype>
 
 namespace fleetplan::planner::pddl {
 
 namespace {
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 template <typename Schema>
 DomainSignature::Schema schema_of(const Schema& schema, bool durative) {

@@ -27,7 +27,7 @@ struct SplitCondition {
 void split_condition(const ast::Formula& f, SplitCondition& out, pddl::BuildContext& context) {
   if (const auto* c = boost::get<x3::forward_ast<ast::Connective>>(&f)) {
     const ast::Connective& connective = c->get();
-    const std::string keyword = pddl::lower(connective.keyword);
+    const std::string keyword = planner::lower(connective.keyword);
     if (keyword == "and" || keyword.empty()) {
       for (const auto& child : connective.children) split_condition(child, out, context);
       return;
@@ -38,7 +38,7 @@ void split_condition(const ast::Formula& f, SplitCondition& out, pddl::BuildCont
   }
   if (const auto* t = boost::get<x3::forward_ast<ast::TimedFormula>>(&f)) {
     const ast::TimedFormula& timed = t->get();
-    const std::string when = pddl::lower(timed.when);
+    const std::string when = planner::lower(timed.when);
     if (when == "at start") {
       out.at_start.push_back(timed.body);
     } else if (when == "at end") {
@@ -69,7 +69,7 @@ void split_effect(const ast::Effect& e, SplitEffect& out, pddl::BuildContext& co
       context.unsupported(boost::get<ast::NumericEffect>(timed.body),
                           "numeric effects of durative actions are not supported yet");
     }
-    (pddl::lower(timed.when) == "at start" ? out.at_start : out.at_end).push_back(timed.body);
+    (planner::lower(timed.when) == "at start" ? out.at_start : out.at_end).push_back(timed.body);
     return;
   }
   if (const auto* n = boost::get<ast::NumericEffect>(&e)) {
@@ -96,13 +96,13 @@ ast::Effect conjunction(std::vector<ast::Effect> parts) {
 
 bool is_duration_variable(const ast::NumericExpression& e) {
   const auto* v = boost::get<ast::Variable>(&e);
-  return v != nullptr && pddl::lower(v->text) == "?duration";
+  return v != nullptr && planner::lower(v->text) == "?duration";
 }
 
 // `(= ?duration e)`, `(<= ?duration e)`, `(>= ?duration e)`, conjoined or timed.
 void build_duration(const ast::Formula& f, DurativeSchema& schema, pddl::BuildContext& context) {
   if (const auto* c = boost::get<x3::forward_ast<ast::Connective>>(&f)) {
-    const std::string keyword = pddl::lower(c->get().keyword);
+    const std::string keyword = planner::lower(c->get().keyword);
     if (keyword != "and" && !keyword.empty()) {
       context.unsupported(c->get(), "duration constraints must be a conjunction");
     }
@@ -141,7 +141,7 @@ void build_durative(const ast::DurativeAction& a, LiftedTemporalTask& out,
                     pddl::BuildContext& context) {
   LiftedTask& task = context.task;
   DurativeSchema schema;
-  schema.name = pddl::lower(a.name.text);
+  schema.name = planner::lower(a.name.text);
   context.require(":durative-actions", a);
   if (context.action_index.count(schema.name) != 0) {
     context.error(a.name, "duplicate action '" + schema.name + "'");
@@ -282,11 +282,11 @@ std::vector<Redeclared> drop_redeclared_objects(ast::Problem& problem) {
   std::set<std::string> seen;
   for (ast::TypedNames& group : problem.objects) {
     const std::string type = group.type && !group.type->names.empty()
-                                 ? pddl::lower(group.type->names.front().text)
+                                 ? planner::lower(group.type->names.front().text)
                                  : "object";
     std::vector<ast::Name> kept;
     for (const ast::Name& n : group.names) {
-      if (seen.insert(pddl::lower(n.text)).second) {
+      if (seen.insert(planner::lower(n.text)).second) {
         kept.push_back(n);
       } else {
         out.push_back({n, type});
@@ -301,7 +301,7 @@ std::vector<Redeclared> drop_redeclared_objects(ast::Problem& problem) {
 void add_redeclared_types(const std::vector<Redeclared>& redeclared, pddl::BuildContext& context) {
   LiftedTask& task = context.task;
   for (const Redeclared& r : redeclared) {
-    const std::string name = pddl::lower(r.name.text);
+    const std::string name = planner::lower(r.name.text);
     const int object = task.find_object(name);
     const int type = task.find_type(r.type);
     if (object < 0 || type < 0) context.error(r.name, "undefined type '" + r.type + "'");

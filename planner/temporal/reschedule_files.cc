@@ -37,7 +37,7 @@ StepDurations read_step_durations(const std::string& path, const LiftedTask& tas
                         "durations file: expected a map from schema name to duration");
   }
   for (const auto& entry : root) {
-    const std::string name = pddl::lower(entry.first.as<std::string>());
+    const std::string name = planner::lower(entry.first.as<std::string>());
     double value = -1;
     try {
       value = entry.second.as<double>();

@@ -139,17 +139,7 @@ Plan read_plan(std::string_view text, const std::string& file_name) {
 }
 
 Plan read_plan_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  const SourceLocation where{path, 0, 0, {}};
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw FileError(where, "cannot read plan file: no such file");
-  if (fs::is_directory(path, ec)) throw FileError(where, "cannot read plan file: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(where, "cannot read plan file: permission denied or unreadable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError(where, "cannot read plan file: read error");
-  return read_plan(text.str(), path);
+  return read_plan(read_text_file(path, "plan file"), path);
 }
 
 }  // namespace fleetplan::planner

@@ -42,12 +42,6 @@ std::vector<fs::path> sorted_files(const fs::path& dir, const std::string& exten
 
 }  // namespace
 
-std::string lower(std::string_view text) {
-  std::string s(text);
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 const std::vector<BundledDomain>& bundled_domains() {
   static const std::vector<BundledDomain> domains = [] {
     std::vector<BundledDomain> result;

@@ -52,7 +52,7 @@ const std::vector<BundledDomain>& bundled_domains();
 // Every pair under domains/ and problems/ that builds; the order is stable (sorted by path).
 const std::vector<BundledTask>& bundled_tasks();
 
-// The front end's lower-cased name of a parsed domain, for matching a problem's (:domain ...).
-std::string lower(std::string_view text);
+// The front end's lower-casing, for matching a problem's (:domain ...) with a parsed domain.
+using planner::lower;
 
 }  // namespace fleetplan::fuzz

@@ -302,8 +302,7 @@ TEST(BadInputCatalogue, FileThatDoesNotExist) {
   EXPECT_NE(run.err.find("/nonexistent-fleetplan/x.plan: error:"), std::string::npos) << run.err;
   run = fleetplan("dispatch " + quoted(none + ".yaml"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("cannot read scenario '/nonexistent-fleetplan/x.yaml': No such file or "
-                         "directory"),
+  EXPECT_NE(run.err.find("cannot read scenario '/nonexistent-fleetplan/x.yaml': no such file"),
             std::string::npos)
       << run.err;
   run = fleetplan("serve " + quoted(none + ".yaml"));
@@ -318,11 +317,11 @@ TEST(BadInputCatalogue, PathThatIsADirectory) {
   EXPECT_NE(run.err.find(dir + ": error: is a directory"), std::string::npos) << run.err;
   run = fleetplan("dispatch " + quoted(dir));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("cannot read scenario '" + dir + "': a directory"), std::string::npos)
+  EXPECT_NE(run.err.find("cannot read scenario '" + dir + "': is a directory"), std::string::npos)
       << run.err;
   run = fleetplan("serve " + quoted(dir));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("cannot read fleet file '" + dir + "': a directory"), std::string::npos)
+  EXPECT_NE(run.err.find("cannot read fleet file '" + dir + "': is a directory"), std::string::npos)
       << run.err;
 }
 
