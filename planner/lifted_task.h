@@ -13,9 +13,10 @@
 //   size `num_variables` evaluates any formula of the action.
 // - Effects are already flattened into a list of (forall vars, condition, literal): nested
 //   `and`/`forall`/`when` collapse into that shape without loss.
-// - Only what planning needs is here. Temporal and numeric constructs (durative actions, numeric
-//   fluents, timed initial literals) live in the AST; building a LiftedTask from a file that
-//   uses them throws UnsupportedFeature with their position (a later issue plans with them).
+// - Only what classical planning needs is here. Durative actions are the temporal planner's
+//   (planner/temporal builds its own task from the AST); numeric fluents and timed initial
+//   literals are planned by neither. Building a LiftedTask from a file that uses them throws
+//   UnsupportedFeature with their position.
 #pragma once
 
 #include <cstdint>

@@ -22,7 +22,7 @@ foreach(dir IN ITEMS planner planner/pddl planner/normalize planner/ground plann
                      planner/heuristics planner/search planner/temporal planner/check dispatcher dispatcher/model dispatcher/io
                      dispatcher/policies dispatcher/sim dispatcher/world dispatcher/report dispatcher/decompose
                      dispatcher/pipeline
-                     dispatcher/live live fuzz planner/regressions
+                     dispatcher/live fuzz planner/regressions
                      app reliability bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -1,8 +1,8 @@
 # dispatcher/io: the scenario reader (YAML, positioned errors), including scenarios whose tasks
-# are given as PDDL (pddl_reader.cc).
+# are given as PDDL (pddl_section_reader.cc).
 add_library(fleetplan_io
   event_reader.cc
-  pddl_reader.cc
+  pddl_section_reader.cc
   placeholders.cc
   scenario_reader.cc
   scenario_time.cc

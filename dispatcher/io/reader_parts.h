@@ -28,7 +28,7 @@ Location read_place(const YamlField& field, const PlaceBook& places);
 // events and fleet files read robots with it too.
 Robot read_robot(const YamlField& field, const PlaceBook& places);
 
-// A task given as PDDL instead of actions: the fields pddl_reader.cc interprets.
+// A task given as PDDL instead of actions: the fields pddl_section_reader.cc interprets.
 struct PddlTaskFields {
   std::optional<YamlField> problem;    // a problem file
   std::optional<YamlField> goal;       // a goal over the `pddl` section's world
@@ -58,7 +58,7 @@ struct PlanningScenario;
 Scenario read_scenario_parts(const YamlField& root, const std::string& file_name,
                              PlanningScenario* planning, bool tasks_optional = false);
 
-// pddl_reader.cc: the `pddl` section (domain, planner, mapping) ...
+// pddl_section_reader.cc: the `pddl` section (domain, planner, mapping) ...
 // `root` and `robots` (read already) give the fleet's robot types for the placeholders.
 void read_pddl_section(const YamlField& field, const std::string& scenario_file,
                        const PlaceBook& places, const YamlField& root,

@@ -140,7 +140,9 @@ void build_domain(const ast::Domain& domain, BuildContext& context) {
   build_predicates(domain.predicates, context);
   build_functions(domain.functions, context);
   if (!domain.durative_actions.empty()) {
-    context.unsupported(domain.durative_actions.front(), "durative actions are not supported yet");
+    context.unsupported(domain.durative_actions.front(),
+                        "durative actions are planned by the temporal planner (fleetplan "
+                        "plan); this front end takes classical domains only");
   }
   mark_derived(domain.derived, context);
   for (const auto& d : domain.derived) build_axiom(d, context);

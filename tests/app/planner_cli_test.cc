@@ -110,7 +110,7 @@ TEST(PlannerCli, DurativeActionsAreRefusedAsUnsupported) {
   const CliOutput r = run("ground " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("durative.pddl:3:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("not supported yet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("planned by the temporal planner"), std::string::npos) << r.output;
 }
 
 TEST(PlannerCli, StrictTurnsWarningsIntoErrors) {

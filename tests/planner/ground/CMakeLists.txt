@@ -1,5 +1,5 @@
 fleetplan_add_test(ground_test
-  SOURCES grounder_test.cc grounder_compile_test.cc invariants_test.cc
+  SOURCES grounder_test.cc grounder_compile_test.cc invariants_test.cc variable_order_test.cc
   LIBS fleetplan_ground)
 
 # Needs the PDDL front end; the test skips itself when ../shared is absent.

@@ -98,7 +98,9 @@ void expect_durative_unsupported(const fs::path& domain, const fs::path& problem
     load_task(domain, problem, FrontEndOptions{}, nullptr);
     ADD_FAILURE() << "built a LiftedTask from a temporal domain";
   } catch (const UnsupportedFeature& e) {
-    EXPECT_EQ(e.message(), "durative actions are not supported yet");
+    EXPECT_EQ(e.message(),
+              "durative actions are planned by the temporal planner (fleetplan plan); this "
+              "front end takes classical domains only");
     EXPECT_EQ(e.where().file, domain.string());
     EXPECT_NE(e.where().line_text.find(":durative-action"), std::string::npos)
         << e.where().line_text;

@@ -75,7 +75,9 @@ TEST(PddlUnsupported, DurativeAction) {
       "  (:durative-action go :parameters () :duration (= ?duration 1)\n"
       "   :condition (at start (p)) :effect (at end (not (p)))))",
       "(define (problem p1) (:domain test) (:goal (p)))");
-  EXPECT_EQ(e.message(), "durative actions are not supported yet");
+  EXPECT_EQ(e.message(),
+            "durative actions are planned by the temporal planner (fleetplan plan); this "
+            "front end takes classical domains only");
   EXPECT_EQ(e.where().line, 3);
   EXPECT_EQ(e.where().column, 3);
 }

@@ -5,7 +5,7 @@ fleetplan_add_test(search_test
 # Golden plans on real files: needs the parser, grounder and validator.
 if(TARGET fleetplan_pddl AND TARGET fleetplan_ground AND TARGET fleetplan_validate)
   fleetplan_add_test(search_golden_test
-    SOURCES golden_plans_test.cc
+    SOURCES golden_search_plans_test.cc
     LIBS fleetplan_search fleetplan_ground fleetplan_pddl fleetplan_validate)
 
   # No configuration calls a task with a known plan unsolvable: the repository's plans and Fast

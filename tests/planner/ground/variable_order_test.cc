@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/ground/variable_order.h"
-#include "test_tasks.h"
+#include "tests/planner/heuristics/test_tasks.h"
 
 namespace fleetplan::planner {
 namespace {
