@@ -20,6 +20,7 @@
 #include <iostream>
 
 #include "bench/common/command_line.h"
+#include "bench/common/statistics.h"
 #include "bench/live/crash_harness.h"
 #include "bench/live/server_process.h"
 
@@ -27,12 +28,6 @@ namespace po = boost::program_options;
 using namespace fleetplan::bench;
 
 namespace {
-
-double quantile(std::vector<double> xs, double q) {
-  if (xs.empty()) return 0;
-  std::sort(xs.begin(), xs.end());
-  return xs[std::min(xs.size() - 1, static_cast<std::size_t>(q * (xs.size() - 1) + 0.5))];
-}
 
 struct LoadRun {
   double seconds = 0, events_per_second = 0, p50_ms = 0, p99_ms = 0;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "bench/common/command_line.h"
+#include "bench/common/statistics.h"
 #include "bench/world/world_workload.h"
 #include "dispatcher/io/planning_scenario.h"
 
@@ -31,13 +32,6 @@ namespace po = boost::program_options;
 using namespace fleetplan::bench;
 
 namespace {
-
-double quantile(std::vector<double> xs, double q) {
-  if (xs.empty()) return 0;
-  std::sort(xs.begin(), xs.end());
-  const std::size_t k = std::min(xs.size() - 1, static_cast<std::size_t>(q * (xs.size() - 1) + 0.5));
-  return xs[k];
-}
 
 // The bundled scenarios: per file, `seeds` runs (its seed replaced) with every capability of the
 // fleet failing with probability p; a line per file. Returns the violations.
