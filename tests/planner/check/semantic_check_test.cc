@@ -68,6 +68,7 @@ std::vector<Instance> repository_instances() {
 // the skip shows.
 std::vector<Instance> shared_instances() {
   const fs::path shared = FLEETPLAN_SHARED_DIR;
+  if (!fs::is_directory(shared / "benchmarks")) return {{"no_shared_data", "", ""}};
   std::ifstream in(fs::path(FLEETPLAN_SOURCE_DIR) / "bench" / "baselines" / "suite.tsv");
   std::vector<Instance> out;
   std::map<std::string, bool> seen;
