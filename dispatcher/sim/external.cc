@@ -11,7 +11,29 @@
 namespace fleetplan::dispatcher::sim_detail {
 
 void Engine::advance_to(double time) {
-  while (!queue_.empty() && queue_.top().time <= time) process_batch();
+  while (!queue_.empty() && queue_.top().time <= time) {
+    // Past the scenario's time limit nothing queued happens any more (as in a simulation).
+    if (queue_.top().time > scenario_.time_limit) break;
+    if (queue_.top().kind != QueuedKind::kWake) {
+      process_batch();
+      continue;
+    }
+    // Rounds the policy asked for: in live mode nothing is simulated between two reports (a
+    // robot's estimated arrival may pass unreported), so a round asking for another soon
+    // after could repeat all the way to a far clock. The wakes due before the next other event
+    // (or the new time) are one round, then.
+    while (!queue_.empty() && queue_.top().kind == QueuedKind::kWake &&
+           queue_.top().time <= time) {
+      queue_.pop();
+      --wakes_in_queue_;
+    }
+    const double at = std::min(
+        !queue_.empty() && queue_.top().time <= time ? queue_.top().time : time,
+        std::max(now_, scenario_.time_limit));
+    push(at, QueuedKind::kWake, 0, 0);
+    wake_queued_ = at;
+    process_batch();  // its new wakes come after `at`
+  }
   now_ = std::max(now_, time);
 }
 
