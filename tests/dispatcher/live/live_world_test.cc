@@ -328,6 +328,19 @@ TEST(LiveWorldTest, TheExecutionCheckFindsAStepTheObservedWorldDidNotAllow) {
   EXPECT_NE(violations[0].find("(item-at tray pharmacy)"), std::string::npos) << violations[0];
 }
 
+// A clock moved far past the scenario's time limit (fuzz_live_events found it spinning): the
+// events queued there never happen, and the line is answered at once.
+TEST(LiveWorldTest, AClockFarPastTheTimeLimitIsAnsweredAtOnce) {
+  LiveSession session(read_fleet_file(std::string(FLEETPLAN_SOURCE_DIR) +
+                                      "/problems/e2e/hospital-world.yaml"),
+                      LiveOptions{});
+  Bridge bridge(session);
+  bridge.send({{"event", "tick"}, {"time", 0}});
+  const auto out = bridge.send({{"event", "tick"}, {"time", 999999999999.0}});
+  for (const Json& reply : out) EXPECT_NE(reply["command"], "error") << reply.dump();
+  EXPECT_DOUBLE_EQ(session.dispatcher().now(), 999999999999.0);
+}
+
 TEST(LiveWorldTest, BadFactsAndSessionsWithoutAWorldGetAnErrorAndChangeNothing) {
   LiveSession session(hospital(), LiveOptions{});
   Bridge bridge(session);
