@@ -11,7 +11,6 @@
 #include "dispatcher/app/command.h"
 #include "dispatcher/live/durable_session.h"
 #include "dispatcher/live/protocol.h"
-#include "planner/pddl/front_end.h"
 #include "dispatcher/policies/policy.h"
 #include "planner/errors.h"
 
@@ -47,7 +46,10 @@ int run_serve(const CommandArgs& cmd) {
     throw planner::InputError({}, "fleetplan serve: unknown policy '" + policy + "'");
   }
   dispatcher::Fleet fleet;
-  if (!fleet_file.empty()) fleet = dispatcher::read_fleet_file(fleet_file);
+  // Read once: with --state the journal is bound to this text (and to no file: the empty fleet).
+  const std::string fleet_text =
+      fleet_file.empty() ? std::string() : planner::read_text_file(fleet_file, "fleet file");
+  if (!fleet_file.empty()) fleet = dispatcher::read_fleet(fleet_text, fleet_file);
   spdlog::info("serving {} robot(s) under {}; reading events from stdin",
                fleet.scenario.robots.size(), policy);
   dispatcher::LiveOptions live_options;
@@ -59,9 +61,6 @@ int run_serve(const CommandArgs& cmd) {
   };
   std::string line;
   if (vm.count("state")) {
-    // The journal is bound to the fleet file's text (and to no file: the empty fleet).
-    const std::string fleet_text =
-        fleet_file.empty() ? std::string() : planner::pddl::read_file(fleet_file);
     dispatcher::DurableSession session(std::move(fleet), live_options,
                                        vm["state"].as<std::string>(), fleet_text);
     write(session.resume_lines());

@@ -335,11 +335,12 @@ std::string LiveSession::world_reply() const {
   Json j;
   j["time"] = dispatcher_->now();
   j["command"] = "world";
-  j["facts"] = planner_->facts(dispatcher_->progress());
+  const RunProgress progress = dispatcher_->progress();
+  j["facts"] = planner_->facts(progress);
   // The steps under way (held, travelling, executing): their effects are still to come.
   Json steps = Json::array();
   const Scenario& s = dispatcher_->scenario();
-  for (const auto& [t, a] : dispatcher_->progress().in_flight) {
+  for (const auto& [t, a] : progress.in_flight) {
     const Action& action = dispatcher_->action(t, a);
     if (action.step.empty()) continue;
     steps.push_back({{"task", s.tasks[t].id}, {"action", action.name}, {"step", action.step}});

@@ -328,17 +328,22 @@ TEST(LiveWorldTest, TheExecutionCheckFindsAStepTheObservedWorldDidNotAllow) {
   EXPECT_NE(violations[0].find("(item-at tray pharmacy)"), std::string::npos) << violations[0];
 }
 
-// A clock moved far past the scenario's time limit (fuzz_live_events found it spinning): the
-// events queued there never happen, and the line is answered at once.
-TEST(LiveWorldTest, AClockFarPastTheTimeLimitIsAnsweredAtOnce) {
-  LiveSession session(read_fleet_file(std::string(FLEETPLAN_SOURCE_DIR) +
-                                      "/problems/e2e/hospital-world.yaml"),
-                      LiveOptions{});
-  Bridge bridge(session);
-  bridge.send({{"event", "tick"}, {"time", 0}});
-  const auto out = bridge.send({{"event", "tick"}, {"time", 999999999999.0}});
-  for (const Json& reply : out) EXPECT_NE(reply["command"], "error") << reply.dump();
-  EXPECT_DOUBLE_EQ(session.dispatcher().now(), 999999999999.0);
+// A clock moved far ahead while robots are under way and never report (fuzz_live_events found
+// both spinning): below the scenario's time limit (1e9) the rounds the policy asks for on the
+// way are one round, past it the events queued there never happen; either way the line is
+// answered at once.
+TEST(LiveWorldTest, AClockFarAheadIsAnsweredAtOnce) {
+  for (const double far : {999999999.0, 999999999999.0}) {
+    SCOPED_TRACE(far);
+    LiveSession session(read_fleet_file(std::string(FLEETPLAN_SOURCE_DIR) +
+                                        "/problems/e2e/hospital-world.yaml"),
+                        LiveOptions{});
+    Bridge bridge(session);
+    bridge.send({{"event", "tick"}, {"time", 0}});
+    const auto out = bridge.send({{"event", "tick"}, {"time", far}});
+    for (const Json& reply : out) EXPECT_NE(reply["command"], "error") << reply.dump();
+    EXPECT_DOUBLE_EQ(session.dispatcher().now(), far);
+  }
 }
 
 TEST(LiveWorldTest, BadFactsAndSessionsWithoutAWorldGetAnErrorAndChangeNothing) {
