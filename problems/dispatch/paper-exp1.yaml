@@ -1,4 +1,4 @@
-# The paper's experiment 1 (section 6.1, the Gazebo factory), as /work/shared/METHOD.md reads it.
+# The paper's experiment 1 (section 6.1, the Gazebo factory), as docs/method.md reads it.
 #
 # Given by the paper: TurtleBot2 #1 at (-4, 0), #2 at (-6, 1), UR5 #1 at (0.5, 1.8), UR5 #2 at
 # (-7.8, -1.5), the can at (1.2, 1.8); task 1 (normal) = a TurtleBot drives to the conveyor, a

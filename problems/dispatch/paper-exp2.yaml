@@ -1,4 +1,4 @@
-# The paper's experiment 2 (section 6.2, table 2), as /work/shared/METHOD.md reads it.
+# The paper's experiment 2 (section 6.2, table 2), as docs/method.md reads it.
 #
 # Given by the paper: the 10x10 map, the five robots and their positions, the ten tasks with
 # their release clock times, needed capabilities, locations and durations. Chosen here (the paper

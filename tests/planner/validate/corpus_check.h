@@ -13,7 +13,7 @@ namespace fleetplan::planner::testing {
 void check_plan_file(const std::string& domain_file, const std::string& problem_file,
                      const std::string& plan_file, MutationStats* stats);
 
-// A row of /work/shared/baselines/suite.tsv whose plan exists; paths are absolute.
+// A row of bench/baselines/suite.tsv whose plan exists (under ../shared); paths are absolute.
 struct SuiteInstance {
   std::string domain;
   std::string domain_file;
