@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -39,6 +40,8 @@
 #include "bench/common/command_line.h"
 #include "bench/optimum/optimum.h"
 #include "dispatcher/policies/policy.h"
+#include "dispatcher/report/event_log.h"
+#include "dispatcher/report/gantt_svg.h"
 #include "dispatcher/sim/simulator.h"
 #include "lower_bound.h"
 #include "workload.h"
@@ -145,7 +148,8 @@ struct FamilyResult {
 using PolicySpecs = std::map<std::string, SimulationOptions>;
 
 Run simulate_one(const Scenario& scenario, const std::vector<double>& bounds,
-                 const std::string& policy, const SimulationOptions& options) {
+                 const std::string& policy, const SimulationOptions& options,
+                 std::vector<SimulationResult>* kept) {
   Run run;
   run.seed = scenario.seed;
   run.policy = policy;
@@ -181,13 +185,29 @@ Run simulate_one(const Scenario& scenario, const std::vector<double>& bounds,
     if (action.done || run.not_done.size() >= kViolationsShown) continue;
     run.not_done.push_back(fmt::format("{}/{}: {}", action.task, action.action, action.reason));
   }
+  if (kept != nullptr) {
+    result.policy = policy;  // the column's label (an ablation's "auction/-part")
+    kept->push_back(std::move(result));
+  }
   return run;
+}
+
+// --report DIR: a seed's Gantt chart (every policy, one time scale) and event logs, to see why
+// one policy did better than another on it.
+void write_seed_report(const std::string& directory, const Scenario& scenario,
+                       const std::vector<SimulationResult>& results) {
+  const std::string stem = fmt::format("{}/{}", directory, scenario.name);
+  std::ofstream svg(stem + ".svg");
+  svg << render_gantt_svg(scenario, results);
+  std::ofstream log(stem + ".jsonl");
+  for (const SimulationResult& result : results) write_event_log(log, result);
+  if (!svg || !log) fmt::print(stderr, "bench_workload: cannot write {}.svg/.jsonl\n", stem);
 }
 
 // Runs every seed of the family under every policy on `jobs` threads.
 FamilyResult run_family(const WorkloadFamily& family, std::uint64_t first_seed, int seeds,
                         const std::vector<std::string>& policies, const PolicySpecs& specs,
-                        int jobs, bool progress) {
+                        int jobs, bool progress, const std::string& report) {
   FamilyResult out;
   out.family = family;
   out.runs.resize(seeds);
@@ -209,9 +229,12 @@ FamilyResult run_family(const WorkloadFamily& family, std::uint64_t first_seed, 
       }
       const std::vector<double> bounds = bench::completion_lower_bounds(scenario);
       std::vector<Run> runs;
+      std::vector<SimulationResult> kept;
       for (const std::string& policy : policies) {
-        runs.push_back(simulate_one(scenario, bounds, policy, specs.at(policy)));
+        runs.push_back(simulate_one(scenario, bounds, policy, specs.at(policy),
+                                    report.empty() ? nullptr : &kept));
       }
+      if (!report.empty()) write_seed_report(report, scenario, kept);
       if (optimum_applies(scenario)) {
         bench::OptimumOptions limits;
         limits.time_limit_seconds = kOptimumSeconds;
@@ -590,6 +613,9 @@ int main(int argc, char** argv) {
          "KEY=VALUE: a part (on/off) or weight of the auction's value (repeatable)");
   option("ablation", "also run the auction with each part of its value switched off");
   option("json", po::value(&json_file), "write every run's metrics and the tables to this file");
+  std::string report;
+  option("report", po::value(&report),
+         "write each seed's Gantt chart (FAMILY-SEED.svg) and event log (.jsonl) into this folder");
   option("quiet", "no progress lines");
   po::variables_map vm;
   if (const int code =
@@ -640,10 +666,11 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (!report.empty()) std::filesystem::create_directories(report);
   std::vector<FamilyResult> results;
   bool failed = false;
   for (const WorkloadFamily& family : families) {
-    results.push_back(run_family(family, first_seed, seeds, policies, specs, jobs, progress));
+    results.push_back(run_family(family, first_seed, seeds, policies, specs, jobs, progress, report));
     print_family(results.back(), policies);
     std::cout.flush();
     for (const std::vector<Run>& runs : results.back().runs) {
