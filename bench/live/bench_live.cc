@@ -145,10 +145,22 @@ int main(int argc, char** argv) {
       "mean minutes between two task releases")(
       "side", po::value(&session.side)->default_value(session.side), "the map is side x side")(
       "rate", po::value<double>()->default_value(0),
-      "--load: events per second written (0: as fast as the server reads)");
+      "--load: events per second written (0: as fast as the server reads)")(
+      "write-session", "--load: only write the session (DIR/fleet.yaml, DIR/session.jsonl) to "
+      "replay by hand, e.g. under a profiler: fleetplan serve DIR/fleet.yaml < DIR/session.jsonl");
   po::variables_map vm;
   if (const int code = parse_command_line(argc, argv, options, "bench_live", vm); code >= 0) {
     return code;
+  }
+  if (vm.count("load") && vm.count("write-session")) {
+    const GeneratedSession generated = generate_live_session(first_seed, session);
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/fleet.yaml") << generated.fleet;
+    std::ofstream lines(dir + "/session.jsonl");
+    for (const std::string& line : generated.lines) lines << line << "\n";
+    std::cout << fmt::format("{}/fleet.yaml, {}/session.jsonl: {} lines\n", dir, dir,
+                             generated.lines.size());
+    return lines ? 0 : 1;
   }
   if (vm.count("load")) {
     return run_load(binary, session, first_seed, dir, vm["rate"].as<double>());

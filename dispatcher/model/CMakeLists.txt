@@ -1,8 +1,7 @@
-# dispatcher/model: geometry, road map (Boost.Graph shortest paths), robots, tasks and their
+# dispatcher/model: geometry (header only), road map (Boost.Graph shortest paths), robots, tasks and their
 # action graphs (Boost.Graph), scenarios; the vocabulary of tasks given as PDDL (task_plan.h:
 # a plan instance's request and result, the mapping of plan steps to actions).
 add_library(fleetplan_model
-  geometry.cc
   road_map.cc
   robot.cc
   task.cc
