@@ -57,8 +57,7 @@ int Map::find_waypoint(const std::string& name) const {
   return -1;
 }
 
-double Map::distance(const Location& a, const Location& b) const {
-  if (!is_road_map()) return euclidean(a.point, b.point);
+double Map::road_distance(const Location& a, const Location& b) const {
   // Readers resolve names to indices; a location built in code may carry only the name.
   const int from = a.waypoint >= 0 ? a.waypoint : find_waypoint(a.name);
   const int to = b.waypoint >= 0 ? b.waypoint : find_waypoint(b.name);

@@ -35,9 +35,14 @@ class Map {
   int find_waypoint(const std::string& name) const;  // -1 if absent
 
   // Travel distance between two locations; +infinity when the road map does not connect them.
-  double distance(const Location& a, const Location& b) const;
+  // Inline for the plane: rounds measure every robot against every action on offer.
+  double distance(const Location& a, const Location& b) const {
+    return is_road_map() ? road_distance(a, b) : euclidean(a.point, b.point);
+  }
 
  private:
+  double road_distance(const Location& a, const Location& b) const;
+
   std::vector<Waypoint> waypoints_;
   Eigen::MatrixXd distances_;  // all pairs, road maps only
 };

@@ -73,7 +73,8 @@ struct RoundProblem {
   // an action j must never share a robot with (temporal plans, sim/separation.h). A policy
   // keeps those rules by never assigning a pair with c_ij = 0.
   Eigen::MatrixXd suitability;
-  // robots x actions: d_ij from the robot's current position to the action's location.
+  // robots x actions: d_ij from the robot's current position to the action's location - filled
+  // only for a policy that does not value time (Policy::values_time: it reads `arrival`).
   Eigen::MatrixXd distance;
   double epsilon = 0;  // eq. 12's epsilon, already resolved (> 0)
   // false: nothing may be put off in this round (no event follows it: a quiet fleet's last

@@ -223,14 +223,25 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
     // the whole fleet). The order within a column is the values' (f_j(T) is the column's).
     const int keep = static_cast<int>(options.candidates_per_action);
     if (keep > 0 && n > keep) {
+      // The keep-th largest value: a min-heap of the largest `keep` so far (most values of a
+      // large fleet lose to its top at once; a 1000-robot column costs about n comparisons).
       column.clear();
+      int allowed_rows = 0;
       for (int i = 0; i < n; ++i) {
-        if (out_column[i] != kNone) column.push_back(out_column[i]);
+        const double v = out_column[i];
+        if (v == kNone) continue;
+        ++allowed_rows;
+        if (static_cast<int>(column.size()) < keep) {
+          column.push_back(v);
+          std::push_heap(column.begin(), column.end(), std::greater<>());
+        } else if (v > column.front()) {
+          std::pop_heap(column.begin(), column.end(), std::greater<>());
+          column.back() = v;
+          std::push_heap(column.begin(), column.end(), std::greater<>());
+        }
       }
-      if (static_cast<int>(column.size()) > keep) {
-        std::nth_element(column.begin(), column.begin() + (keep - 1), column.end(),
-                         std::greater<>());
-        const double threshold = column[keep - 1];
+      if (allowed_rows > keep) {
+        const double threshold = column.front();
         int at_threshold = 0;  // of rows tied at the threshold, the first stays
         for (int i = 0; i < n; ++i) {
           if (out_column[i] > threshold) continue;

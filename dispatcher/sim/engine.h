@@ -269,7 +269,15 @@ class Engine {
   void mark_impossible(int task);
   void propagate_impossible(std::vector<std::pair<int, std::string>> work);
   bool can_ever_do(int robot, int rep) const;
-  double bid_distance(int robot, int action) const;
+  // d_ij of a round: from where the robot is (a fixed robot from its place; mid-trip on a road
+  // map, the rest of the trip plus the way on from its end). The origin once per robot.
+  struct BidOrigin {
+    Location from;
+    double trip_rest = 0;  // map units
+    bool fixed = false;
+  };
+  BidOrigin bid_origin(int robot) const;
+  double bid_distance(const BidOrigin& origin, int action) const;
   // Returns the number of assignments made. In a simulation whose queue holds no event but
   // requested rounds (a quiet fleet's last round) nothing may be put off (RoundProblem::may_defer).
   int allocation_round();

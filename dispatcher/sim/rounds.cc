@@ -159,15 +159,20 @@ void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work)
   }
 }
 
-double Engine::bid_distance(int r, int action) const {
+Engine::BidOrigin Engine::bid_origin(int r) const {
   const Robot& robot = scenario_.robots[r];
   const RobotRun& run = robots_[r];
-  const Location& where = actions_[action].action->location;
-  if (robot.is_fixed()) return euclidean(robot.start.point, where.point);
+  if (robot.is_fixed()) return {robot.start, 0, true};
   if (run.state == RobotState::kTravelling && scenario_.map.is_road_map()) {
-    return (run.arrive - now_) * robot.speed + scenario_.map.distance(run.destination, where);
+    return {run.destination, (run.arrive - now_) * robot.speed, false};
   }
-  return scenario_.map.distance(current_location(r), where);
+  return {current_location(r), 0, false};
+}
+
+double Engine::bid_distance(const BidOrigin& origin, int action) const {
+  const Location& where = actions_[action].action->location;
+  if (origin.fixed) return euclidean(origin.from.point, where.point);
+  return origin.trip_rest + scenario_.map.distance(origin.from, where);
 }
 
 int Engine::allocation_round() {
@@ -229,21 +234,26 @@ int Engine::allocation_round() {
   const int m = static_cast<int>(problem.actions.size());
   if (n == 0) return 0;
   problem.suitability.setZero(n, m);
-  problem.distance.setConstant(n, m, std::numeric_limits<double>::infinity());
+  // A policy that values time reads arrival times instead (fill_round_times).
+  const bool distances = !policy_->values_time();
+  if (distances) problem.distance.setConstant(n, m, std::numeric_limits<double>::infinity());
+  std::vector<char> is_ready(m);
+  for (int j = 0; j < m; ++j) is_ready[j] = ready(problem.actions[j].id);
   for (int i = 0; i < n; ++i) {
     const int r = problem.robots[i].robot;
+    const BidOrigin origin = distances ? bid_origin(r) : BidOrigin{};
     for (int j = 0; j < m; ++j) {
       const int id = problem.actions[j].id;
       // A waiting robot may serve another action and come back (docs/method.md) - one it can start
       // on arrival. Taking one that must wait too would only park it elsewhere, holding work
       // other robots could do.
-      if (waiting[i] && !ready(id)) continue;
+      if (waiting[i] && !is_ready[j]) continue;
       const double c = actions_[id].suitability[r];  // 0: this robot can never do it
       if (c <= 0) continue;
       // Separated actions never on one robot at once: c = 0 for every policy (temporal plans).
       if (separation_blocks(r, id)) continue;
       problem.suitability(i, j) = c;
-      problem.distance(i, j) = bid_distance(r, id);
+      if (distances) problem.distance(i, j) = bid_distance(origin, id);
     }
   }
   if (policy_->values_time()) fill_round_times(problem);
