@@ -3,6 +3,7 @@
 // stderr; a bad input line gets an error reply on stdout and the server carries on. At the end
 // of the input (or an `end` event) a summary line is written.
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <iostream>
@@ -10,6 +11,7 @@
 
 #include "dispatcher/app/command.h"
 #include "dispatcher/live/durable_session.h"
+#include "dispatcher/live/line_batches.h"
 #include "dispatcher/live/protocol.h"
 #include "dispatcher/policies/policy.h"
 #include "planner/errors.h"
@@ -59,20 +61,29 @@ int run_serve(const CommandArgs& cmd) {
     for (const std::string& out : lines) std::cout << out << "\n";
     std::cout.flush();
   };
-  std::string line;
+  // The lines that have arrived, in batches (line_batches.h): with --state one fsync each.
+  dispatcher::LineBatches input(STDIN_FILENO, dispatcher::LiveSession::kMaxLineBytes,
+                                dispatcher::DurableSession::kMaxBatch,
+                                dispatcher::LiveSession::kMaxLineBytes);
+  std::vector<std::string> lines;
   if (vm.count("state")) {
     dispatcher::DurableSession session(std::move(fleet), live_options,
                                        vm["state"].as<std::string>(), fleet_text);
     write(session.resume_lines());
-    while (!session.ended() && dispatcher::read_event_line(std::cin, line)) {
-      write(session.handle_line(line));
-    }
+    while (!session.ended() && input.next(lines)) write(session.handle_lines(lines));
     if (!vm.count("no-summary")) write({session.summary()});
     return 0;
   }
   dispatcher::LiveSession session(std::move(fleet), live_options);
-  while (!session.ended() && dispatcher::read_event_line(std::cin, line)) {
-    write(session.handle_line(line));
+  std::vector<std::string> replies;
+  while (!session.ended() && input.next(lines)) {
+    replies.clear();
+    for (const std::string& line : lines) {
+      if (session.ended()) break;  // an `end` in the batch: what follows it is not read
+      std::vector<std::string> out = session.handle_line(line);
+      replies.insert(replies.end(), out.begin(), out.end());
+    }
+    write(replies);
   }
   if (!vm.count("no-summary")) write({session.summary()});
   return 0;

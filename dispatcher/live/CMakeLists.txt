@@ -4,6 +4,7 @@ add_library(fleetplan_live
   durable_session.cc
   fleet_reader.cc
   journal.cc
+  line_batches.cc
   live_dispatcher.cc
   protocol.cc
 )

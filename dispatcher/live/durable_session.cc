@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <deque>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace fleetplan::dispatcher {
 
@@ -11,9 +14,12 @@ DurableSession::DurableSession(Fleet fleet, LiveOptions options, const std::stri
                                std::string_view fleet_text)
     : journal_(state_path, crc32(fleet_text)),
       session_(std::make_unique<LiveSession>(std::move(fleet), std::move(options))) {
-  std::vector<std::string> last;
+  // The replies of the last kMaxBatch lines: the last batch's may not have been written.
+  std::deque<std::vector<std::string>> last;
   for (const std::string& record : journal_.records()) {
-    last = session_->handle_line(record);
+    if (session_->ended()) break;  // lines journaled in the batch of an `end` are not read
+    last.push_back(session_->handle_line(record));
+    if (last.size() > kMaxBatch) last.pop_front();
     ++replayed_;
   }
   journal_.forget_records();
@@ -29,12 +35,25 @@ DurableSession::DurableSession(Fleet fleet, LiveOptions options, const std::stri
   j["next"] = session_->lines_written() + 1;  // the number of the next new reply
   j["dropped_bytes"] = journal_.dropped_bytes();
   resume_.push_back(j.dump());
-  resume_.insert(resume_.end(), last.begin(), last.end());
+  for (const std::vector<std::string>& replies : last) {
+    resume_.insert(resume_.end(), replies.begin(), replies.end());
+  }
 }
 
-std::vector<std::string> DurableSession::handle_line(std::string_view line) {
-  journal_.append(line);  // write-ahead: durable before anything it causes is written
-  return session_->handle_line(line);
+std::vector<std::string> DurableSession::handle_lines(const std::vector<std::string>& lines) {
+  if (lines.size() > kMaxBatch) {
+    throw std::invalid_argument(fmt::format("a batch of {} lines (at most {})", lines.size(),
+                                            kMaxBatch));
+  }
+  journal_.append(lines);  // write-ahead: durable before anything they cause is written
+  std::vector<std::string> out;
+  for (const std::string& line : lines) {
+    if (session_->ended()) break;  // an `end` in the batch: what follows it is not read
+    std::vector<std::string> replies = session_->handle_line(line);
+    out.insert(out.end(), std::make_move_iterator(replies.begin()),
+               std::make_move_iterator(replies.end()));
+  }
+  return out;
 }
 
 }  // namespace fleetplan::dispatcher

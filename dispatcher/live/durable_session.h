@@ -3,8 +3,9 @@
 // journal it replays it - the session is deterministic given its lines, so it is then exactly
 // where it was: robots, tasks, holdings, agendas, the clock, the world, the line and reply
 // numbers, the last `seq`. It always says where it stands first - a `resumed` line (lines 0 on
-// a new state) - followed by the replies of the last journaled line again (they may not have
-// reached the bridge before the crash; a bridge skips the numbers it has seen).
+// a new state) - followed by the replies of the last kMaxBatch journaled lines again: a batch
+// is journaled with one fsync before its replies are written (group commit), so a crash may
+// take the replies of a whole batch with it; a bridge skips the numbers it has seen.
 #pragma once
 
 #include <cstdint>
@@ -20,15 +21,22 @@ namespace fleetplan::dispatcher {
 
 class DurableSession {
  public:
+  // Lines journaled together, at most (cmd_serve reads batches of this size).
+  static constexpr std::size_t kMaxBatch = 64;
+
   // `fleet_text`: the fleet file's text, which the journal is bound to. Throws as Journal and
   // LiveSession do.
   DurableSession(Fleet fleet, LiveOptions options, const std::string& state_path,
                  std::string_view fleet_text);
 
-  // The first lines to write: `resumed`, and the replies to the last journaled line again.
+  // The first lines to write: `resumed`, and the replies to the last journaled lines again.
   const std::vector<std::string>& resume_lines() const { return resume_; }
-  // Journals the line (durable when this returns), then answers it.
-  std::vector<std::string> handle_line(std::string_view line);
+  // Journals the lines (durable together, at most kMaxBatch of them), then answers them in
+  // order: their replies, one after another.
+  std::vector<std::string> handle_lines(const std::vector<std::string>& lines);
+  std::vector<std::string> handle_line(std::string_view line) {
+    return handle_lines({std::string(line)});
+  }
   std::string summary() { return session_->summary(); }
   bool ended() const { return session_->ended(); }
   LiveSession& session() { return *session_; }

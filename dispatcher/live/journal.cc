@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <iterator>
 
 #include "planner/errors.h"
 
@@ -110,8 +111,14 @@ Journal::~Journal() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void Journal::append(std::string_view payload) {
-  write_all(fd_, fmt::format("{} {:08x} {}\n", payload.size(), crc32(payload), payload), path_);
+void Journal::append(const std::vector<std::string>& payloads) {
+  if (payloads.empty()) return;
+  std::string records;
+  for (const std::string& payload : payloads) {
+    fmt::format_to(std::back_inserter(records), "{} {:08x} {}\n", payload.size(), crc32(payload),
+                   payload);
+  }
+  write_all(fd_, records, path_);
   if (::fdatasync(fd_) != 0) io_error(path_, "cannot sync it");
 }
 

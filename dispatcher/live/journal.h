@@ -32,8 +32,10 @@ class Journal {
   const std::vector<std::string>& records() const { return records_; }
   // Bytes cut off the end on open (a torn or corrupt record and what followed it); 0 normally.
   std::size_t dropped_bytes() const { return dropped_; }
-  // Appends one record and makes it durable (write, then fsync). Throws planner::FileError.
-  void append(std::string_view payload);
+  // Appends one record per payload and makes them durable: one write, then one fsync (a batch
+  // of lines costs one sync). Throws planner::FileError.
+  void append(const std::vector<std::string>& payloads);
+  void append(std::string_view payload) { append(std::vector<std::string>{std::string(payload)}); }
   // Records kept in memory: records() is for the replay on open; append() does not grow it.
   void forget_records() { records_.clear(); records_.shrink_to_fit(); }
 

@@ -349,21 +349,6 @@ std::string LiveSession::world_reply() const {
   return dump_line(j);
 }
 
-bool read_event_line(std::istream& in, std::string& line, std::size_t limit) {
-  line.clear();
-  std::streambuf* buffer = in.rdbuf();
-  bool any = false;
-  std::size_t length = 0;
-  for (int c; (c = buffer->sbumpc()) != std::char_traits<char>::eof();) {
-    any = true;
-    if (c == '\n') return true;
-    // Past the limit only the length is kept: handle_line answers that the line is too long.
-    if (++length <= limit + 1) line += static_cast<char>(c);
-  }
-  in.setstate(std::ios::eofbit);
-  return any;
-}
-
 std::string LiveSession::summary() {
   const SimulationResult result = dispatcher_->finish();
   const Metrics& m = result.metrics;

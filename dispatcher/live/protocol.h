@@ -15,7 +15,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <istream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -84,11 +83,5 @@ class LiveSession {
   std::uint64_t written_ = 0;   // lines written (each one's "n")
   bool ended_ = false;
 };
-
-// One line of `in` into `line` (without the newline), keeping at most limit + 1 bytes of it: a
-// longer line is consumed whole but not stored (handle_line then says it is too long), so no
-// input makes the server hold more than that. False at the end of the input.
-bool read_event_line(std::istream& in, std::string& line,
-                     std::size_t limit = LiveSession::kMaxLineBytes);
 
 }  // namespace fleetplan::dispatcher

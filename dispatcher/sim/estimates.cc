@@ -204,43 +204,58 @@ void Engine::fill_round_times(RoundProblem& problem) {
     offered.tail = tail_after(id);
     group_extent(id, &group_duration[j], &group_distance[j]);
   }
-  problem.arrival.setConstant(n, m, kInfinity);
-  problem.span.setZero(n, m);
-  problem.delay.setZero(n, m);
+  // Where and when each robot would leave from.
+  struct Origin {
+    Location from;
+    double leave = 0;
+    double road_rest = 0;  // a road map trip it must finish first (minutes)
+    int held = -1;         // the held work a win puts off
+  };
+  std::vector<Origin> origins(n);
   for (int i = 0; i < n; ++i) {
     Candidate& candidate = problem.robots[i];
     const int r = candidate.robot;
-    const Robot& robot = scenario_.robots[r];
     const RobotRun& run = robots_[r];
-    // Where it would leave from, and when.
-    Location from = current_location(r);
-    double leave = now_;
-    double road_rest = 0;  // a road map trip it must finish first (minutes)
+    Origin& o = origins[i];
+    o.leave = now_;
     if (candidate.prospective) {
       plan_robot(r);
-      leave = robot_plans_[r].free_at;
-      from = robot_plans_[r].free_location;
+      o.leave = robot_plans_[r].free_at;
+      o.from = robot_plans_[r].free_location;
     } else if (run.state == RobotState::kTravelling && scenario_.map.is_road_map()) {
-      road_rest = std::max(0.0, run.arrive - now_);
-      from = run.destination;
+      o.road_rest = std::max(0.0, run.arrive - now_);
+      o.from = run.destination;
+    } else {
+      o.from = current_location(r);
     }
-    candidate.free_at = leave;
+    candidate.free_at = o.leave;
     // The held work a win puts off: a waiting robot's action, or the one an emergency preempts.
-    int held = -1;
     if (!candidate.prospective && run.target >= 0 && actions_[run.target].robot == r) {
-      held = run.target;
+      o.held = run.target;
       candidate.displaces = true;
-      candidate.displaced_task = task_timing(actions_[held].task);
-      candidate.displaced_completion = expected_completion(actions_[held].task);
+      candidate.displaced_task = task_timing(actions_[o.held].task);
+      candidate.displaced_completion = expected_completion(actions_[o.held].task);
     }
-    const double speed = robot.is_fixed() ? 0 : robot.speed;
-    for (int j = 0; j < m; ++j) {
+  }
+  problem.arrival.setConstant(n, m, kInfinity);
+  problem.span.setZero(n, m);
+  problem.delay.setZero(n, m);
+  for (int j = 0; j < m; ++j) {  // column by column, as the matrices are laid out
+    const int id = problem.actions[j].id;
+    const Location& where = actions_[id].action->location;
+    const bool action_ready = ready(id);
+    for (int i = 0; i < n; ++i) {
       if (problem.suitability(i, j) <= 0) continue;
-      const int id = problem.actions[j].id;
-      const Location& where = actions_[id].action->location;
-      double arrival = leave + road_rest + travel_minutes(r, from, where);
-      const bool after_held =
-          !candidate.prospective && run.state == RobotState::kExecuting && held >= 0 && !ready(id);
+      const Candidate& candidate = problem.robots[i];
+      const int r = candidate.robot;
+      const Robot& robot = scenario_.robots[r];
+      const RobotRun& run = robots_[r];
+      const Origin& o = origins[i];
+      const int held = o.held;
+      const double speed = robot.is_fixed() ? 0 : robot.speed;
+      double arrival = o.leave + o.road_rest + travel_minutes(r, o.from, where);
+      const bool after_held = !candidate.prospective && run.state == RobotState::kExecuting &&
+                              held >= 0 && !action_ready;
       if (after_held) {
         // An executing robot is preempted only for a ready emergency: it finishes first.
         arrival = expected_finish(held) + travel_minutes(r, actions_[held].action->location, where);

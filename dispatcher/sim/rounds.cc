@@ -237,23 +237,26 @@ int Engine::allocation_round() {
   // A policy that values time reads arrival times instead (fill_round_times).
   const bool distances = !policy_->values_time();
   if (distances) problem.distance.setConstant(n, m, std::numeric_limits<double>::infinity());
-  std::vector<char> is_ready(m);
-  for (int j = 0; j < m; ++j) is_ready[j] = ready(problem.actions[j].id);
-  for (int i = 0; i < n; ++i) {
-    const int r = problem.robots[i].robot;
-    const BidOrigin origin = distances ? bid_origin(r) : BidOrigin{};
-    for (int j = 0; j < m; ++j) {
-      const int id = problem.actions[j].id;
+  std::vector<BidOrigin> origins;
+  if (distances) {
+    for (int i = 0; i < n; ++i) origins.push_back(bid_origin(problem.robots[i].robot));
+  }
+  for (int j = 0; j < m; ++j) {  // column by column, as the matrices are laid out
+    const int id = problem.actions[j].id;
+    const bool is_ready = ready(id);
+    const std::vector<double>& capable = actions_[id].suitability;  // 0: never this robot
+    for (int i = 0; i < n; ++i) {
       // A waiting robot may serve another action and come back (docs/method.md) - one it can start
       // on arrival. Taking one that must wait too would only park it elsewhere, holding work
       // other robots could do.
-      if (waiting[i] && !is_ready[j]) continue;
-      const double c = actions_[id].suitability[r];  // 0: this robot can never do it
+      if (waiting[i] && !is_ready) continue;
+      const int r = problem.robots[i].robot;
+      const double c = capable[r];
       if (c <= 0) continue;
       // Separated actions never on one robot at once: c = 0 for every policy (temporal plans).
       if (separation_blocks(r, id)) continue;
       problem.suitability(i, j) = c;
-      if (distances) problem.distance(i, j) = bid_distance(origin, id);
+      if (distances) problem.distance(i, j) = bid_distance(origins[i], id);
     }
   }
   if (policy_->values_time()) fill_round_times(problem);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,28 @@ std::vector<std::string> kLines = {
     R"({"seq":5,"event":"finished","time":6,"robot":"tb1"})",
     R"({"seq":6,"event":"finished","time":7.5,"robot":"tb2"})",
 };
+
+// Group commit: the lines of a batch are journaled with one sync before any of their replies is
+// written, so a crash can take all of those replies with it - they all come again.
+TEST(DurableSessionTest, ABatchIsJournaledTogetherAndAllItsRepliesComeAgainAfterARestart) {
+  const std::string path = temp_path("batch.journal");
+  std::vector<std::string> got;
+  {
+    DurableSession first(read_fleet(kFleet, "fleet.yaml"), {}, path, kFleet);
+    got = first.handle_lines({kLines[0], kLines[1], kLines[2]});
+  }
+  ASSERT_GE(got.size(), 3u);
+  {
+    Journal journal(path, crc32(kFleet));
+    EXPECT_EQ(journal.records(), (std::vector<std::string>{kLines[0], kLines[1], kLines[2]}));
+  }
+  DurableSession second(read_fleet(kFleet, "fleet.yaml"), {}, path, kFleet);
+  const std::vector<std::string> again(second.resume_lines().begin() + 1,
+                                       second.resume_lines().end());
+  EXPECT_EQ(again, got);
+  std::vector<std::string> too_many(DurableSession::kMaxBatch + 1, "");
+  EXPECT_THROW(second.handle_lines(too_many), std::invalid_argument);
+}
 
 TEST(DurableSessionTest, ARestartedSessionIsWhereItWasAndSaysSo) {
   std::vector<std::string> uninterrupted;

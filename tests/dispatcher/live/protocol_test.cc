@@ -140,19 +140,6 @@ TEST_F(ProtocolTest, LinesPastTheLimitsGetAnErrorAndTheSessionGoesOn) {
   EXPECT_EQ(nlohmann::json::parse(out[0])["command"], "assign");
 }
 
-// The server's reader keeps at most the limit of a line (and one byte to tell it is longer).
-TEST(ReadEventLineTest, AnOverlongLineIsConsumedWholeAndNotKept) {
-  std::istringstream in(std::string(3 * 1024, 'x') + "\nshort\nlast");
-  std::string line;
-  ASSERT_TRUE(read_event_line(in, line, 1024));
-  EXPECT_EQ(line.size(), 1025u);
-  ASSERT_TRUE(read_event_line(in, line, 1024));
-  EXPECT_EQ(line, "short");
-  ASSERT_TRUE(read_event_line(in, line, 1024));
-  EXPECT_EQ(line, "last");
-  EXPECT_FALSE(read_event_line(in, line, 1024));
-}
-
 }  // namespace
 }  // namespace fleetplan::dispatcher
 
