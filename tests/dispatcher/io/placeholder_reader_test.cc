@@ -6,7 +6,7 @@
 #include "dispatcher/decompose/task_planner.h"
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
-#include "tests/dispatcher/io/scenario_error_at.h"
+#include "tests/dispatcher/io/expect_error.h"
 
 namespace fleetplan::dispatcher {
 namespace {
@@ -34,7 +34,7 @@ const std::string kFleet =
 
 // The error's message, expecting a ScenarioError at `line`.
 std::string error_at(const std::string& text, int line) {
-  return testing::scenario_error_at(text, kFile, line);
+  return testing_io::error_at(text, kFile, line);
 }
 
 TEST(PlaceholderReaderTest, OnePerDomainRobotTypeOfTheFleet) {

@@ -9,8 +9,8 @@
 
 #include "dispatcher/io/planning_scenario.h"
 #include "dispatcher/io/scenario_error.h"
-#include "tests/dispatcher/io/scenario_error_at.h"
 #include "dispatcher/io/scenario_reader.h"
+#include "tests/dispatcher/io/expect_error.h"
 
 namespace fleetplan::dispatcher {
 namespace {
@@ -35,7 +35,7 @@ const std::string kPddl =
 
 // The error's message, expecting a ScenarioError at `line`.
 std::string error_at(const std::string& text, int line) {
-  return testing::scenario_error_at(text, kFile, line);
+  return testing_io::error_at(text, kFile, line);
 }
 
 TEST(PlanningScenarioTest, ReadsRequestsAndMapping) {
@@ -125,23 +125,15 @@ TEST(PlanningScenarioTest, TaskPlannerBudgetErrors) {
 }
 
 TEST(PlanningScenarioTest, PlainReaderRefusesPddl) {
-  try {
-    read_scenario(scenario(kPddl, "  - {id: 1, goal: '(visited nav-2)'}\n"), kFile);
-    FAIL() << "no error";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.where().line, 2);
-    EXPECT_NE(std::string(e.what()).find("fleetplan run"), std::string::npos);
-  }
+  const std::string pddl = scenario(kPddl, "  - {id: 1, goal: '(visited nav-2)'}\n");
+  const auto plain = testing_io::scenario_error([&] { read_scenario(pddl, kFile); });
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->where().line, 2);
+  EXPECT_NE(std::string(plain->what()).find("fleetplan run"), std::string::npos);
   const std::string no_section =
       "robots:\n  - {name: r, capabilities: {move: 1}, position: [0, 0]}\n"
       "tasks:\n  - {id: 1, goal: '(visited x)'}\n";
-  try {
-    read_planning_scenario(no_section, kFile);
-    FAIL() << "no error";
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.where().line, 4);
-    EXPECT_NE(std::string(e.what()).find("`pddl` section"), std::string::npos);
-  }
+  EXPECT_NE(error_at(no_section, 4).find("`pddl` section"), std::string::npos);
 }
 
 }  // namespace
