@@ -6,7 +6,7 @@
 
 #include "tests/planner/ground/ground_test_util.h"
 #include "tests/planner/ground/sample_tasks.h"
-#include "tests/planner/ground/task_builder.h"
+#include "tests/planner/task_builder.h"
 
 namespace fleetplan::planner {
 namespace {

@@ -1,7 +1,7 @@
 // Small tasks shared by the grounder tests.
 #pragma once
 
-#include "tests/planner/ground/task_builder.h"
+#include "tests/planner/task_builder.h"
 
 namespace fleetplan::planner::testing {
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/normalize/condition_compiler.h"
-#include "tests/planner/ground/task_builder.h"
+#include "tests/planner/task_builder.h"
 
 namespace fleetplan::planner {
 namespace {

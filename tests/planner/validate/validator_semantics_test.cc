@@ -5,7 +5,7 @@
 #include "planner/validate/axiom_evaluator.h"
 #include "planner/validate/formula_printer.h"
 #include "planner/validate/validator.h"
-#include "tests/planner/validate/task_builder.h"
+#include "tests/planner/task_builder.h"
 
 namespace fleetplan::planner {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/planner/validate/task_builder.h"
+#include "tests/planner/task_builder.h"
 
 namespace fleetplan::planner {
 namespace {
