@@ -95,23 +95,35 @@ void check_separations(const Task& task, const SimulationResult& result,
   }
 }
 
-}  // namespace
+// What the checks below share: the run's outcomes and segments, indexed once.
+struct RunIndex {
+  std::map<Key, const ActionOutcome*> outcomes;
+  std::map<std::string, const TaskOutcome*> tasks;
+  std::map<Key, double> executed;  // execute segments' minutes per action
+  std::map<Key, std::set<std::string>> executors;
+  std::map<Key, std::vector<Holding>> held;
+  std::map<std::string, bool> out_of_service;  // at the end of the run
 
-std::vector<std::string> check_invariants(const Scenario& scenario,
-                                          const SimulationResult& result,
-                                          bool listed_durations) {
-  std::vector<std::string> problems;
-  auto fail = [&](std::string message) { problems.push_back(std::move(message)); };
+  const ActionOutcome* outcome(const std::string& task, const std::string& action) const {
+    const auto it = outcomes.find({task, action});
+    return it == outcomes.end() ? nullptr : it->second;
+  }
+};
 
+using Fail = std::function<void(std::string)>;
+
+void events_in_time_order(const SimulationResult& result, const Fail& fail) {
   for (std::size_t k = 1; k < result.events.size(); ++k) {
     if (result.events[k].time < result.events[k - 1].time) {
       fail(fmt::format("event {} at {} comes after one at {}", k, result.events[k].time,
                        result.events[k - 1].time));
-      break;
+      return;
     }
   }
+}
 
-  // No action held by two robots: an action is assigned again only after it was given back.
+// No action held by two robots: an action is assigned again only after it was given back.
+void one_holder_per_action(const SimulationResult& result, const Fail& fail) {
   std::map<Key, std::string> holder;
   for (const Event& event : result.events) {
     const Key key{event.task, event.action};
@@ -126,19 +138,22 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
       holder[key].clear();
     }
   }
+}
 
-  // A robot out of service does nothing: no assignment, trip, start or completion between its
-  // robot_failed / robot_left and its robot_recovered / robot_joined. A robot whose first fleet
-  // event is a join is not in the fleet before it.
+// A robot out of service does nothing: no assignment, trip, start or completion between its
+// robot_failed / robot_left and its robot_recovered / robot_joined. A robot whose first fleet
+// event is a join is not in the fleet before it. Returns who is out of service at the end.
+std::map<std::string, bool> out_of_service_does_nothing(const Scenario& scenario,
+                                                        const SimulationResult& result,
+                                                        const Fail& fail) {
   std::map<std::string, bool> out_of_service;
-  {
-    std::map<std::string, const FleetEvent*> first;
-    for (const FleetEvent& event : scenario.events) {
-      auto [it, inserted] = first.try_emplace(event.robot, &event);
-      if (!inserted && event.time < it->second->time) it->second = &event;
-    }
-    for (const auto& [robot, event] : first)
-      out_of_service[robot] = event->kind == FleetEventKind::kJoin;
+  std::map<std::string, const FleetEvent*> first;
+  for (const FleetEvent& event : scenario.events) {
+    auto [it, inserted] = first.try_emplace(event.robot, &event);
+    if (!inserted && event.time < it->second->time) it->second = &event;
+  }
+  for (const auto& [robot, event] : first) {
+    out_of_service[robot] = event->kind == FleetEventKind::kJoin;
   }
   for (const Event& event : result.events) {
     switch (event.kind) {
@@ -166,20 +181,17 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
         break;
     }
   }
+  return out_of_service;
+}
 
-  // No robot doing two things at once (being out of service is one thing: kDown bars); every
-  // execute segment by the action's robot (work lost to a fault, kAborted, is not counted).
+// No robot doing two things at once (being out of service is one thing: kDown bars).
+void one_thing_at_a_time(const SimulationResult& result, const Fail& fail) {
   std::map<std::string, std::vector<const Segment*>> by_robot;
-  std::map<Key, double> executed;
-  std::map<Key, std::set<std::string>> executors;
   for (const Segment& segment : result.segments) {
-    if (segment.end < segment.start)
+    if (segment.end < segment.start) {
       fail(fmt::format("segment of {} ends before it starts", segment.robot));
-    by_robot[segment.robot].push_back(&segment);
-    if (segment.kind == SegmentKind::kExecute) {
-      executed[{segment.task, segment.action}] += segment.end - segment.start;
-      executors[{segment.task, segment.action}].insert(segment.robot);
     }
+    by_robot[segment.robot].push_back(&segment);
   }
   for (auto& [robot, segments] : by_robot) {
     std::sort(segments.begin(), segments.end(),
@@ -193,119 +205,183 @@ std::vector<std::string> check_invariants(const Scenario& scenario,
       }
     }
   }
-  for (const auto& [key, robots] : executors) {
-    if (robots.size() > 1)
+}
+
+// Every execute segment by the action's one robot (work lost to a fault, kAborted, is not
+// counted).
+void one_executor_per_action(const RunIndex& run, const Fail& fail) {
+  for (const auto& [key, robots] : run.executors) {
+    if (robots.size() > 1) {
       fail(fmt::format("{}/{} executed by several robots", key.first, key.second));
+    }
   }
+}
 
-  std::map<Key, const ActionOutcome*> outcomes;
-  for (const ActionOutcome& outcome : result.actions)
-    outcomes[{outcome.task, outcome.action}] = &outcome;
-  std::map<std::string, const TaskOutcome*> tasks;
-  for (const TaskOutcome& task : result.tasks) tasks[task.id] = &task;
-  const std::map<Key, std::vector<Holding>> held = holdings(result);
-
-  for (const Task& task : scenario.tasks) {
-    const ActionGraph& graph = task.graph;
-    // Binding group -> its members' outcomes, to check that the group stays on one robot.
-    std::map<std::string, std::vector<const ActionOutcome*>> group_members;
-    for (const Action& action : graph.actions) {
-      auto it = outcomes.find({task.id, action.name});
-      if (it == outcomes.end()) {
-        fail(fmt::format("{}/{} has no outcome", task.id, action.name));
-        continue;
-      }
-      const ActionOutcome& outcome = *it->second;
-      if (!outcome.done && outcome.reason.empty()) {
-        fail(fmt::format("{}/{} not done and no reason given", task.id, action.name));
-      }
-      if (!outcome.done && !outcome.robot.empty() && out_of_service[outcome.robot]) {
+// Every action has an outcome; one not done says why and is not left with a robot out of
+// service; one done started after its task's release and, when durations are the listed ones
+// (simulations), executed for its duration.
+void outcomes_account_for_actions(const Task& task, const RunIndex& run, bool listed_durations,
+                                  const Fail& fail) {
+  for (const Action& action : task.graph.actions) {
+    const ActionOutcome* outcome = run.outcome(task.id, action.name);
+    if (outcome == nullptr) {
+      fail(fmt::format("{}/{} has no outcome", task.id, action.name));
+      continue;
+    }
+    if (!outcome->done && outcome->reason.empty()) {
+      fail(fmt::format("{}/{} not done and no reason given", task.id, action.name));
+    }
+    if (!outcome->done && !outcome->robot.empty()) {
+      const auto down = run.out_of_service.find(outcome->robot);
+      if (down != run.out_of_service.end() && down->second) {
         fail(fmt::format("{}/{} left with {}, which is out of service", task.id, action.name,
-                         outcome.robot));
-      }
-      if (outcome.done) {
-        if (outcome.start < task.release - kSlack) {
-          fail(fmt::format("{}/{} started before its task's release", task.id, action.name));
-        }
-        const double ran =
-            executed.count({task.id, action.name}) ? executed[{task.id, action.name}] : 0;
-        if (listed_durations &&
-            std::abs(ran - action.duration) > 1e-6 * std::max(1.0, action.duration)) {
-          fail(fmt::format("{}/{} executed for {} min, its duration is {}", task.id, action.name,
-                           ran, action.duration));
-        }
-      }
-      if (!action.binding_group.empty() && !outcome.robot.empty()) {
-        group_members[action.binding_group].push_back(&outcome);
+                         outcome->robot));
       }
     }
-    // A group stays on one robot; it changes hands only when its robot gave it back (a fault:
-    // the rest of the group moves on together) between the two members' executions.
-    for (auto& [group, members] : group_members) {
-      std::stable_sort(members.begin(), members.end(), [](const auto* a, const auto* b) {
-        return (a->done ? a->start : 1e300) < (b->done ? b->start : 1e300);
-      });
-      for (std::size_t k = 1; k < members.size(); ++k) {
-        const ActionOutcome& before = *members[k - 1];
-        const ActionOutcome& after = *members[k];
-        if (before.robot == after.robot) continue;
-        const double from = before.done ? before.end : 0;
-        const double to = after.done ? after.start : 1e300;
-        const bool given_back =
-            std::any_of(result.events.begin(), result.events.end(), [&](const Event& e) {
-              return e.kind == EventKind::kUnassigned && e.robot == before.robot &&
-                     e.task == task.id && e.time >= from - kSlack && e.time <= to + kSlack;
-            });
-        if (!given_back) {
-          fail(fmt::format("binding group {} of task {} split between {} and {}", group, task.id,
-                           before.robot, after.robot));
-        }
+    if (!outcome->done) continue;
+    if (outcome->start < task.release - kSlack) {
+      fail(fmt::format("{}/{} started before its task's release", task.id, action.name));
+    }
+    const auto ran_it = run.executed.find({task.id, action.name});
+    const double ran = ran_it == run.executed.end() ? 0 : ran_it->second;
+    if (listed_durations &&
+        std::abs(ran - action.duration) > 1e-6 * std::max(1.0, action.duration)) {
+      fail(fmt::format("{}/{} executed for {} min, its duration is {}", task.id, action.name, ran,
+                       action.duration));
+    }
+  }
+}
+
+// A binding group stays on one robot; it changes hands only when its robot gave it back (a
+// fault: the rest of the group moves on together) between the two members' executions.
+void binding_groups_stay_together(const Task& task, const SimulationResult& result,
+                                  const RunIndex& run, const Fail& fail) {
+  std::map<std::string, std::vector<const ActionOutcome*>> group_members;
+  for (const Action& action : task.graph.actions) {
+    const ActionOutcome* outcome = run.outcome(task.id, action.name);
+    if (outcome != nullptr && !action.binding_group.empty() && !outcome->robot.empty()) {
+      group_members[action.binding_group].push_back(outcome);
+    }
+  }
+  for (auto& [group, members] : group_members) {
+    std::stable_sort(members.begin(), members.end(), [](const auto* a, const auto* b) {
+      return (a->done ? a->start : 1e300) < (b->done ? b->start : 1e300);
+    });
+    for (std::size_t k = 1; k < members.size(); ++k) {
+      const ActionOutcome& before = *members[k - 1];
+      const ActionOutcome& after = *members[k];
+      if (before.robot == after.robot) continue;
+      const double from = before.done ? before.end : 0;
+      const double to = after.done ? after.start : 1e300;
+      const bool given_back =
+          std::any_of(result.events.begin(), result.events.end(), [&](const Event& e) {
+            return e.kind == EventKind::kUnassigned && e.robot == before.robot &&
+                   e.task == task.id && e.time >= from - kSlack && e.time <= to + kSlack;
+          });
+      if (!given_back) {
+        fail(fmt::format("binding group {} of task {} split between {} and {}", group, task.id,
+                         before.robot, after.robot));
       }
     }
-    for (const auto& [pred, succ] : graph.edges) {
-      const ActionOutcome* before = outcomes[{task.id, graph.actions[pred].name}];
-      const ActionOutcome* after = outcomes[{task.id, graph.actions[succ].name}];
-      if (!before || !after || !after->done) continue;
-      if (!before->done || after->start < before->end - kSlack) {
-        fail(fmt::format("{}/{} started at {} before its predecessor {} was done", task.id,
-                         after->action, after->start, before->action));
-      }
+  }
+}
+
+// An action starts only after its predecessors in the task's graph are done.
+void precedences_kept(const Task& task, const RunIndex& run, const Fail& fail) {
+  const ActionGraph& graph = task.graph;
+  for (const auto& [pred, succ] : graph.edges) {
+    const ActionOutcome* before = run.outcome(task.id, graph.actions[pred].name);
+    const ActionOutcome* after = run.outcome(task.id, graph.actions[succ].name);
+    if (!before || !after || !after->done) continue;
+    if (!before->done || after->start < before->end - kSlack) {
+      fail(fmt::format("{}/{} started at {} before its predecessor {} was done", task.id,
+                       after->action, after->start, before->action));
     }
-    // Orderings on actions of earlier tasks (Task::after, the world's dependencies).
-    for (const TaskDependency& d : task.after) {
-      if (d.action < 0 || d.action >= static_cast<int>(graph.actions.size())) continue;
-      const ActionOutcome* before = outcomes[{d.before_task, d.before_action}];
-      const ActionOutcome* after = outcomes[{task.id, graph.actions[d.action].name}];
-      if (!before || !after || !after->done) continue;
-      if (!before->done || after->start < before->end - kSlack) {
-        fail(fmt::format("{}/{} started at {} before {}/{} of an earlier task was done", task.id,
-                         after->action, after->start, d.before_task, d.before_action));
-      }
+  }
+}
+
+// Orderings on actions of earlier tasks (Task::after, the world's dependencies).
+void earlier_tasks_first(const Task& task, const RunIndex& run, const Fail& fail) {
+  const ActionGraph& graph = task.graph;
+  for (const TaskDependency& d : task.after) {
+    if (d.action < 0 || d.action >= static_cast<int>(graph.actions.size())) continue;
+    const ActionOutcome* before = run.outcome(d.before_task, d.before_action);
+    const ActionOutcome* after = run.outcome(task.id, graph.actions[d.action].name);
+    if (!before || !after || !after->done) continue;
+    if (!before->done || after->start < before->end - kSlack) {
+      fail(fmt::format("{}/{} started at {} before {}/{} of an earlier task was done", task.id,
+                       after->action, after->start, d.before_task, d.before_action));
     }
-    // Timed orderings: `to`'s start/end not before `from`'s (first start, end).
-    for (const TimedOrdering& o : graph.timed_orderings) {
-      if (o.from < 0 || o.to < 0 || o.from >= static_cast<int>(graph.actions.size()) ||
-          o.to >= static_cast<int>(graph.actions.size()))
-        continue;
-      const ActionOutcome* from = outcomes[{task.id, graph.actions[o.from].name}];
-      const ActionOutcome* to = outcomes[{task.id, graph.actions[o.to].name}];
-      if (!from || !to || !to->done) continue;
-      const double from_point = o.from_end ? from->end : from->start;
-      const double to_point = o.to_end ? to->end : to->start;
-      if ((o.from_end && !from->done) || (from->done && to_point < from_point - kSlack)) {
-        fail(fmt::format("{}/{} {} at {} before {}/{} {} at {} (timed ordering)", task.id,
-                         to->action, o.to_end ? "ended" : "started", to_point, task.id,
-                         from->action, o.from_end ? "ended" : "started", from_point));
-      }
+  }
+}
+
+// Timed orderings: `to`'s start/end not before `from`'s (first start, end).
+void timed_orderings_kept(const Task& task, const RunIndex& run, const Fail& fail) {
+  const ActionGraph& graph = task.graph;
+  for (const TimedOrdering& o : graph.timed_orderings) {
+    if (o.from < 0 || o.to < 0 || o.from >= static_cast<int>(graph.actions.size()) ||
+        o.to >= static_cast<int>(graph.actions.size()))
+      continue;
+    const ActionOutcome* from = run.outcome(task.id, graph.actions[o.from].name);
+    const ActionOutcome* to = run.outcome(task.id, graph.actions[o.to].name);
+    if (!from || !to || !to->done) continue;
+    const double from_point = o.from_end ? from->end : from->start;
+    const double to_point = o.to_end ? to->end : to->start;
+    if ((o.from_end && !from->done) || (from->done && to_point < from_point - kSlack)) {
+      fail(fmt::format("{}/{} {} at {} before {}/{} {} at {} (timed ordering)", task.id,
+                       to->action, o.to_end ? "ended" : "started", to_point, task.id,
+                       from->action, o.from_end ? "ended" : "started", from_point));
     }
-    check_separations(task, result, held, outcomes, fail);
-    auto t = tasks.find(task.id);
-    if (t == tasks.end()) {
-      fail(fmt::format("task {} has no outcome", task.id));
-    } else if (t->second->done && t->second->completion > task.deadline + kSlack &&
-               !t->second->deadline_missed) {
-      fail(fmt::format("task {} finished after its deadline, not counted as missed", task.id));
-    }
+  }
+}
+
+// Every task has an outcome, and one done after its deadline counts as missed.
+void deadlines_counted(const Task& task, const RunIndex& run, const Fail& fail) {
+  const auto t = run.tasks.find(task.id);
+  if (t == run.tasks.end()) {
+    fail(fmt::format("task {} has no outcome", task.id));
+  } else if (t->second->done && t->second->completion > task.deadline + kSlack &&
+             !t->second->deadline_missed) {
+    fail(fmt::format("task {} finished after its deadline, not counted as missed", task.id));
+  }
+}
+
+RunIndex index_run(const SimulationResult& result) {
+  RunIndex run;
+  for (const ActionOutcome& outcome : result.actions) {
+    run.outcomes[{outcome.task, outcome.action}] = &outcome;
+  }
+  for (const TaskOutcome& task : result.tasks) run.tasks[task.id] = &task;
+  for (const Segment& segment : result.segments) {
+    if (segment.kind != SegmentKind::kExecute) continue;
+    run.executed[{segment.task, segment.action}] += segment.end - segment.start;
+    run.executors[{segment.task, segment.action}].insert(segment.robot);
+  }
+  run.held = holdings(result);
+  return run;
+}
+
+}  // namespace
+
+std::vector<std::string> check_invariants(const Scenario& scenario,
+                                          const SimulationResult& result,
+                                          bool listed_durations) {
+  std::vector<std::string> problems;
+  const Fail fail = [&](std::string message) { problems.push_back(std::move(message)); };
+  events_in_time_order(result, fail);
+  one_holder_per_action(result, fail);
+  RunIndex run = index_run(result);
+  run.out_of_service = out_of_service_does_nothing(scenario, result, fail);
+  one_thing_at_a_time(result, fail);
+  one_executor_per_action(run, fail);
+  for (const Task& task : scenario.tasks) {
+    outcomes_account_for_actions(task, run, listed_durations, fail);
+    binding_groups_stay_together(task, result, run, fail);
+    precedences_kept(task, run, fail);
+    earlier_tasks_first(task, run, fail);
+    timed_orderings_kept(task, run, fail);
+    check_separations(task, result, run.held, run.outcomes, fail);
+    deadlines_counted(task, run, fail);
   }
   return problems;
 }
