@@ -6,6 +6,8 @@
 #include <cmath>
 #include <optional>
 #include <regex>
+#include <set>
+#include <vector>
 
 #include "dispatcher/pipeline/release_planner.h"
 #include "dispatcher/io/scenario_error.h"
@@ -17,6 +19,60 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 struct TooDeep {};  // thrown by the parser's callback past kMaxDepth
+struct DuplicateKey {  // thrown by the parser's callback: JSON would keep only one of them
+  std::string key;
+};
+
+// The line's one parse is nlohmann's (strict JSON, within the limits); its fields are read
+// through YamlField (the scenario reader's checks and messages), on this tree made from it.
+// Numbers keep nlohmann's text of them (the shortest that reads back the same double).
+YAML::Node yaml_of(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::object: {
+      YAML::Node node(YAML::NodeType::Map);
+      for (const auto& [key, value] : j.items()) node[key] = yaml_of(value);
+      return node;
+    }
+    case Json::value_t::array: {
+      YAML::Node node(YAML::NodeType::Sequence);
+      for (const Json& item : j) node.push_back(yaml_of(item));
+      return node;
+    }
+    case Json::value_t::string:
+      return YAML::Node(j.get<std::string>());
+    case Json::value_t::null:
+      return YAML::Node(YAML::NodeType::Null);
+    default:  // numbers, booleans
+      return YAML::Node(j.dump());
+  }
+}
+
+// The column of `field` ("task.actions[0].duration") in the line, for an error reply: the tree
+// made from the JSON has no positions, so the line is read again - for errors only. A field
+// that is missing: the column of the deepest part there is (the map it is missing from).
+int column_of(std::string_view line, const std::string& field) {
+  const auto column = [](const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().column + 1; };
+  try {
+    YAML::Node node = YAML::Load(std::string(line));
+    static const std::regex part_re(R"(([^.\[\]]+)|\[(\d+)\])");
+    for (auto it = std::sregex_iterator(field.begin(), field.end(), part_re);
+         it != std::sregex_iterator(); ++it) {
+      YAML::Node next;
+      if ((*it)[1].matched) {
+        if (!node.IsMap() || !node[(*it)[1].str()]) return column(node);
+        next = node[(*it)[1].str()];
+      } else {
+        const std::size_t index = std::stoul((*it)[2].str());
+        if (!node.IsSequence() || index >= node.size()) return column(node);
+        next = node[index];
+      }
+      node.reset(next);
+    }
+    return column(node);
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
 
 // Replies echo input (a parse error quotes the bad bytes, names come from files): bytes that
 // are not UTF-8 become U+FFFD instead of making dump() throw and end the session.
@@ -133,15 +189,23 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
         error_reply("", fmt::format("the line is longer than {} bytes", kMaxLineBytes), 0)));
     return out;
   }
-  // Strict JSON first (yaml-cpp, which reads the fields, would accept more than JSON), within
-  // the limits: nesting, numbers a double holds (docs/live.md, "Limits").
+  // The line's one parse: strict JSON within the limits - nesting, numbers a double holds, each
+  // key once (docs/live.md, "Limits"). Its fields are then read from that tree (yaml_of).
+  Json parsed;
   try {
-    const nlohmann::json::parser_callback_t depth = [](int level, nlohmann::json::parse_event_t,
-                                                       nlohmann::json&) {
+    std::vector<std::set<std::string>> keys;  // per open object, the keys so far
+    const Json::parser_callback_t check = [&keys](int level, Json::parse_event_t event,
+                                                  Json& value) {
       if (level > kMaxDepth) throw TooDeep();
+      if (event == Json::parse_event_t::object_start) keys.emplace_back();
+      if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+      if (event == Json::parse_event_t::key && !keys.empty() &&
+          !keys.back().insert(value.get<std::string>()).second) {
+        throw DuplicateKey{value.get<std::string>()};
+      }
       return true;
     };
-    const auto parsed = nlohmann::json::parse(line, depth);
+    parsed = Json::parse(line, check);
     if (!parsed.is_object()) {
       out.push_back(number(error_reply("", "expected a JSON object per line", 1)));
       return out;
@@ -175,9 +239,14 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
   } catch (const TooDeep&) {
     out.push_back(number(error_reply("", fmt::format("nested deeper than {} levels", kMaxDepth), 0)));
     return out;
+  } catch (const DuplicateKey& d) {
+    out.push_back(number(error_reply(d.key, "duplicate field", 0)));
+    return out;
   }
   try {
-    const YamlField root = parse_yaml(line, fmt::format("stdin:{}", line_number_));
+    const YamlField root(
+        std::make_shared<const ScenarioSource>(fmt::format("stdin:{}", line_number_), line),
+        yaml_of(parsed), "");
     apply(root, &out);
   } catch (const LiveError& e) {
     out.clear();
@@ -186,7 +255,8 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
   } catch (const planner::InputError& e) {
     out.clear();
     const auto [field, text] = split_field(e.message());
-    out.push_back(error_reply(field, text, e.where().column));
+    out.push_back(error_reply(field, text, e.where().column > 0 ? e.where().column
+                                                                 : column_of(line, field)));
   } catch (const std::exception& e) {
     // A bug, not the input's fault - still no line ends the session: it is reported, logged,
     // and the next line is read.

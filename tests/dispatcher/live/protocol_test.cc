@@ -87,6 +87,28 @@ TEST_F(ProtocolTest, BadLinesGetAnErrorNamingTheFieldAndTheSessionGoesOn) {
   EXPECT_EQ(nlohmann::json::parse(out[0])["command"], "assign");
 }
 
+// A line is parsed once, as JSON; its fields are still read with the scenario reader's checks,
+// its numbers with the text they had, and an error still says where in the line it is.
+TEST_F(ProtocolTest, ALineIsReadFromItsOneJsonParse) {
+  auto e = single(session.handle_line(R"({"event":"tick","time":"soon"})"));
+  EXPECT_EQ(e["field"], "time");
+  EXPECT_EQ(e["column"], 24);  // where "soon" starts
+  e = single(session.handle_line(
+      R"({"event":"task","time":1,"task":{"id":"a","actions":[{"capability":"move","at":"shelf"}]}})"));
+  EXPECT_EQ(e["field"], "task.actions[0].duration");
+  EXPECT_EQ(e["message"], "missing field 'duration'");
+  EXPECT_EQ(e["column"], 54);  // the action it is missing from
+  e = single(session.handle_line(R"({"event":"tick","time":1,"time":2})"));
+  EXPECT_EQ(e["field"], "time");
+  EXPECT_EQ(e["message"], "duplicate field");
+  const auto out = session.handle_line(
+      R"({"event":"task","time":2,"task":{"id":7.0,"actions":[{"capability":"move","at":"shelf","duration":1e1}]}})");
+  ASSERT_FALSE(out.empty());
+  const auto assign = nlohmann::json::parse(out[0]);
+  EXPECT_EQ(assign["task"], "7.0");  // an id given as a number is its text
+  EXPECT_EQ(assign["duration"], 10.0);
+}
+
 TEST_F(ProtocolTest, TheClockNeverGoesBack) {
   session.handle_line(R"({"event":"tick","time":5})");
   const auto reply = single(session.handle_line(R"({"event":"tick","time":4})"));
