@@ -17,7 +17,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dispatcher/sim/engine.h"
+#include "dispatcher/sim/estimates.h"
 
 namespace fleetplan::dispatcher::sim_detail {
 namespace {
@@ -26,42 +26,42 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-double Engine::travel_minutes(int r, const Location& from, const Location& to) const {
-  const Robot& robot = scenario_.robots[r];
+double Estimates::travel_minutes(int r, const Location& from, const Location& to) const {
+  const Robot& robot = view_.scenario.robots[r];
   if (robot.is_fixed()) return 0;
-  return scenario_.map.distance(from, to) / robot.speed;
+  return view_.scenario.map.distance(from, to) / robot.speed;
 }
 
-TaskTiming Engine::task_timing(int t) const {
-  const Task& task = scenario_.tasks[t];
+TaskTiming Estimates::task_timing(int t) const {
+  const Task& task = view_.scenario.tasks[t];
   return TaskTiming{task.release, task.deadline, task.is_emergency()};
 }
 
-void Engine::begin_estimates() {
+void Estimates::begin_estimates() {
   ++estimate_stamp_;
-  estimates_.resize(actions_.size());
-  robot_plans_.resize(robots_.size());
+  estimates_.resize(view_.actions.size());
+  robot_plans_.resize(view_.robots.size());
 }
 
-double Engine::expected_ready(int a) {
-  double ready = now_;
-  for (int p : actions_[a].predecessors) ready = std::max(ready, expected_finish(p));
+double Estimates::expected_ready(int a) {
+  double ready = view_.now;
+  for (int p : view_.actions[a].predecessors) ready = std::max(ready, expected_finish(p));
   return ready;
 }
 
-double Engine::expected_finish(int a) {
-  const ActionState& state = actions_[a];
+double Estimates::expected_finish(int a) {
+  const ActionState& state = view_.actions[a];
   if (state.status == ActionStatus::kDone) return state.end;
   Estimate& memo = estimates_[a];
   if (memo.stamp == estimate_stamp_) {
     if (memo.done) return memo.finish;
     // Met again while being estimated: a cycle of the estimate, broken here.
-    return now_ + state.remaining;
+    return view_.now + state.remaining;
   }
   memo.stamp = estimate_stamp_;
   memo.done = false;
   double finish = 0;
-  if (state.status == ActionStatus::kHeld && state.robot >= 0 && may_serve(state.robot)) {
+  if (state.status == ActionStatus::kHeld && state.robot >= 0 && view_.may_serve(state.robot)) {
     plan_robot(state.robot);
     finish = estimates_[a].done ? estimates_[a].finish : expected_ready(a) + state.remaining;
   } else if (state.status == ActionStatus::kOpen) {
@@ -76,31 +76,31 @@ double Engine::expected_finish(int a) {
 
 // An action on offer: the earliest any robot that can do its binding group could be there, each
 // from the end of its agenda (an idle robot: now, where it is).
-double Engine::earliest_arrival(int a) {
-  const ActionState& rep = actions_[actions_[a].group_rep];
+double Estimates::earliest_arrival(int a) {
+  const ActionState& rep = view_.actions[view_.actions[a].group_rep];
   double earliest = kInfinity;
   for (int r = 0; r < static_cast<int>(rep.suitability.size()); ++r) {
-    if (rep.suitability[r] <= 0 || robots_[r].state == RobotState::kFailed) continue;
+    if (rep.suitability[r] <= 0 || view_.robots[r].state == RobotState::kFailed) continue;
     plan_robot(r);
     const RobotPlan& plan = robot_plans_[r];
     earliest = std::min(earliest, plan.free_at + travel_minutes(r, plan.free_location,
-                                                                actions_[a].action->location));
+                                                                view_.actions[a].action->location));
   }
-  return std::isfinite(earliest) ? earliest : now_;
+  return std::isfinite(earliest) ? earliest : view_.now;
 }
 
 // The robot's agenda as it would serve it: sets each held action's expected finish and the
 // robot's expected free time and place.
-void Engine::plan_robot(int r) {
+void Estimates::plan_robot(int r) {
   RobotPlan& plan = robot_plans_[r];
   if (plan.stamp == estimate_stamp_) return;
   plan.stamp = estimate_stamp_;
-  const RobotRun& robot = robots_[r];
+  const RobotRun& robot = view_.robots[r];
   // A travelling robot is reckoned from the end of its trip (on a road map, a point between two
   // waypoints is no place to measure from).
   const bool travelling = robot.state == RobotState::kTravelling;
-  double t = travelling ? std::max(now_, robot.arrive) : now_;
-  Location at = travelling ? robot.destination : current_location(r);
+  double t = travelling ? std::max(view_.now, robot.arrive) : view_.now;
+  Location at = travelling ? robot.destination : view_.current_location(r);
   plan.free_at = t;  // what a cycle of the estimate through this robot sees meanwhile
   plan.free_location = at;
   const auto set = [&](int a, double finish) {
@@ -110,15 +110,15 @@ void Engine::plan_robot(int r) {
     memo.done = true;
   };
   int current = -1;
-  if (robot.target >= 0 && actions_[robot.target].robot == r &&
-      actions_[robot.target].status == ActionStatus::kHeld) {
+  if (robot.target >= 0 && view_.actions[robot.target].robot == r &&
+      view_.actions[robot.target].status == ActionStatus::kHeld) {
     current = robot.target;
-    const ActionState& state = actions_[current];
+    const ActionState& state = view_.actions[current];
     if (robot.state == RobotState::kExecuting) {
-      t = state.holding ? now_ : std::max(now_, robot.exec_start + state.remaining);
+      t = state.holding ? view_.now : std::max(view_.now, robot.exec_start + state.remaining);
     } else {
-      double arrive = now_;
-      if (robot.state == RobotState::kTravelling) arrive = std::max(now_, robot.arrive);
+      double arrive = view_.now;
+      if (robot.state == RobotState::kTravelling) arrive = std::max(view_.now, robot.arrive);
       estimates_[current].stamp = estimate_stamp_;  // a cycle through it falls back
       estimates_[current].done = false;
       t = std::max(arrive, expected_ready(current)) + state.remaining;
@@ -128,7 +128,7 @@ void Engine::plan_robot(int r) {
   }
   for (int a : robot.agenda) {
     if (a == current) continue;
-    const ActionState& state = actions_[a];
+    const ActionState& state = view_.actions[a];
     estimates_[a].stamp = estimate_stamp_;
     estimates_[a].done = false;
     const double arrive = t + travel_minutes(r, at, state.action->location);
@@ -142,22 +142,22 @@ void Engine::plan_robot(int r) {
 
 // Minutes of work after the binding group `rep` stands for: the longest chain of durations
 // through the actions that depend on a member and are not members themselves.
-double Engine::tail_after(int rep) {
-  const std::vector<int>& group = actions_[rep].group;
+double Estimates::tail_after(int rep) {
+  const std::vector<int>& group = view_.actions[rep].group;
   // Longest chain from an action (its own duration included), memoised in the estimates.
   const auto chain = [&](auto&& self, int a) -> double {
     Estimate& memo = estimates_[a];
     if (memo.chain_stamp == estimate_stamp_) return memo.chain;
     double longest = 0;
-    for (int s : actions_[a].successors) longest = std::max(longest, self(self, s));
+    for (int s : view_.actions[a].successors) longest = std::max(longest, self(self, s));
     memo.chain_stamp = estimate_stamp_;
-    memo.chain = actions_[a].remaining + longest;
+    memo.chain = view_.actions[a].remaining + longest;
     return memo.chain;
   };
   double tail = 0;
   for (int member : group) {
-    for (int s : actions_[member].successors) {
-      if (actions_[s].group_rep == rep) continue;
+    for (int s : view_.actions[member].successors) {
+      if (view_.actions[s].group_rep == rep) continue;
       tail = std::max(tail, chain(chain, s));
     }
   }
@@ -165,10 +165,10 @@ double Engine::tail_after(int rep) {
 }
 
 // Expected completion of a task: the latest expected finish of its actions not done.
-double Engine::expected_completion(int t) {
-  double completion = now_;
-  for (int a : tasks_[t].actions) {
-    const ActionStatus status = actions_[a].status;
+double Estimates::expected_completion(int t) {
+  double completion = view_.now;
+  for (int a : view_.tasks[t].actions) {
+    const ActionStatus status = view_.actions[a].status;
     if (status == ActionStatus::kImpossible || status == ActionStatus::kReplaced) continue;
     completion = std::max(completion, expected_finish(a));
   }
@@ -176,22 +176,22 @@ double Engine::expected_completion(int t) {
 }
 
 // The group's durations, and the distance travelled between its members in order.
-void Engine::group_extent(int rep, double* duration, double* distance) const {
+void Estimates::group_extent(int rep, double* duration, double* distance) const {
   *duration = 0;
   *distance = 0;
-  const std::vector<int>& group = actions_[rep].group;
+  const std::vector<int>& group = view_.actions[rep].group;
   for (std::size_t k = 0; k < group.size(); ++k) {
-    *duration += actions_[group[k]].remaining;
+    *duration += view_.actions[group[k]].remaining;
     if (k > 0) {
-      *distance += scenario_.map.distance(actions_[group[k - 1]].action->location,
-                                          actions_[group[k]].action->location);
+      *distance += view_.scenario.map.distance(view_.actions[group[k - 1]].action->location,
+                                          view_.actions[group[k]].action->location);
     }
   }
 }
 
 // The times of the round problem for the policies that value time: per action its ready time,
 // task and tail; per robot its free time and held work; per pair arrival, span and delay.
-void Engine::fill_round_times(RoundProblem& problem) {
+void Estimates::fill_round_times(RoundProblem& problem) {
   begin_estimates();
   const int n = static_cast<int>(problem.robots.size());
   const int m = static_cast<int>(problem.actions.size());
@@ -199,7 +199,7 @@ void Engine::fill_round_times(RoundProblem& problem) {
   for (int j = 0; j < m; ++j) {
     OfferedAction& offered = problem.actions[j];
     const int id = offered.id;
-    offered.task = task_timing(actions_[id].task);
+    offered.task = task_timing(view_.actions[id].task);
     offered.ready = expected_ready(id);
     offered.tail = tail_after(id);
     group_extent(id, &group_duration[j], &group_distance[j]);
@@ -215,26 +215,26 @@ void Engine::fill_round_times(RoundProblem& problem) {
   for (int i = 0; i < n; ++i) {
     Candidate& candidate = problem.robots[i];
     const int r = candidate.robot;
-    const RobotRun& run = robots_[r];
+    const RobotRun& run = view_.robots[r];
     Origin& o = origins[i];
-    o.leave = now_;
+    o.leave = view_.now;
     if (candidate.prospective) {
       plan_robot(r);
       o.leave = robot_plans_[r].free_at;
       o.from = robot_plans_[r].free_location;
-    } else if (run.state == RobotState::kTravelling && scenario_.map.is_road_map()) {
-      o.road_rest = std::max(0.0, run.arrive - now_);
+    } else if (run.state == RobotState::kTravelling && view_.scenario.map.is_road_map()) {
+      o.road_rest = std::max(0.0, run.arrive - view_.now);
       o.from = run.destination;
     } else {
-      o.from = current_location(r);
+      o.from = view_.current_location(r);
     }
     candidate.free_at = o.leave;
     // The held work a win puts off: a waiting robot's action, or the one an emergency preempts.
-    if (!candidate.prospective && run.target >= 0 && actions_[run.target].robot == r) {
+    if (!candidate.prospective && run.target >= 0 && view_.actions[run.target].robot == r) {
       o.held = run.target;
       candidate.displaces = true;
-      candidate.displaced_task = task_timing(actions_[o.held].task);
-      candidate.displaced_completion = expected_completion(actions_[o.held].task);
+      candidate.displaced_task = task_timing(view_.actions[o.held].task);
+      candidate.displaced_completion = expected_completion(view_.actions[o.held].task);
     }
   }
   problem.arrival.setConstant(n, m, kInfinity);
@@ -242,14 +242,14 @@ void Engine::fill_round_times(RoundProblem& problem) {
   problem.delay.setZero(n, m);
   for (int j = 0; j < m; ++j) {  // column by column, as the matrices are laid out
     const int id = problem.actions[j].id;
-    const Location& where = actions_[id].action->location;
-    const bool action_ready = ready(id);
+    const Location& where = view_.actions[id].action->location;
+    const bool action_ready = view_.ready(id);
     for (int i = 0; i < n; ++i) {
       if (problem.suitability(i, j) <= 0) continue;
       const Candidate& candidate = problem.robots[i];
       const int r = candidate.robot;
-      const Robot& robot = scenario_.robots[r];
-      const RobotRun& run = robots_[r];
+      const Robot& robot = view_.scenario.robots[r];
+      const RobotRun& run = view_.robots[r];
       const Origin& o = origins[i];
       const int held = o.held;
       const double speed = robot.is_fixed() ? 0 : robot.speed;
@@ -258,19 +258,19 @@ void Engine::fill_round_times(RoundProblem& problem) {
                               held >= 0 && !action_ready;
       if (after_held) {
         // An executing robot is preempted only for a ready emergency: it finishes first.
-        arrival = expected_finish(held) + travel_minutes(r, actions_[held].action->location, where);
+        arrival = expected_finish(held) + travel_minutes(r, view_.actions[held].action->location, where);
       }
       problem.arrival(i, j) = arrival;
       problem.span(i, j) = group_duration[j] + (speed > 0 ? group_distance[j] / speed : 0);
       if (held >= 0 && !after_held) {
-        const int last = actions_[id].group.back();
+        const int last = view_.actions[id].group.back();
         const double back =
             std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +
-            travel_minutes(r, actions_[last].action->location, actions_[held].action->location);
+            travel_minutes(r, view_.actions[last].action->location, view_.actions[held].action->location);
         // The held action would have started at its ready time (a waiting robot is there), or
         // goes on now (an executing one is paused).
         const double would_start =
-            run.state == RobotState::kExecuting ? now_ : std::max(now_, expected_ready(held));
+            run.state == RobotState::kExecuting ? view_.now : std::max(view_.now, expected_ready(held));
         problem.delay(i, j) = std::max(0.0, back - would_start);
       }
     }

@@ -259,7 +259,7 @@ int Engine::allocation_round() {
       if (distances) problem.distance(i, j) = bid_distance(origins[i], id);
     }
   }
-  if (policy_->values_time()) fill_round_times(problem);
+  if (policy_->values_time()) estimates_.fill_round_times(problem);
   const RoundAssignment answer = policy_->allocate(problem);
   int assigned = 0;
   for (int j = 0; j < m; ++j) {
