@@ -45,7 +45,7 @@ void Engine::index_task(int t) {
   tasks_.resize(std::max<std::size_t>(tasks_.size(), t + 1));
   index_actions(t, scenario_.tasks[t].graph);
   tasks_[t].left = static_cast<int>(scenario_.tasks[t].graph.actions.size());
-  index_temporal_demands(t);  // separations and present robots (temporal_demands.cc)
+  temporal_.index_task(t);  // separations and present robots (temporal_demands.h)
 }
 
 // The graph's actions join task t after those it has (a plan made again appends its own).
@@ -398,11 +398,12 @@ bool Engine::is_emergency(int action) const {
   return scenario_.tasks[actions_[action].task].is_emergency();
 }
 
-int Engine::choose_target(const RobotRun& robot) const {
+int Engine::choose_target(int r) const {
   // A reserved robot (Action::present) does only what must start before the action it stays
   // for ends; else it holds at that action (the target is then an action it does not hold).
-  const bool reserved = !robot.reserved_for.empty();
-  const auto may = [&](int a) { return !reserved || reserved_may_do(robot, a); };
+  const RobotRun& robot = robots_[r];
+  const bool reserved = temporal_.reserved(r);
+  const auto may = [&](int a) { return !reserved || temporal_.reserved_may_do(r, a); };
   for (int a : robot.agenda) {
     if (may(a) && is_emergency(a) && ready(a)) return a;
   }
@@ -415,7 +416,22 @@ int Engine::choose_target(const RobotRun& robot) const {
   for (int a : robot.agenda) {
     if (may(a)) return a;
   }
-  return reserved ? robot.reserved_for.front() : -1;
+  return temporal_.reserved_target(r);
+}
+
+// Temporal plans: open groups whose separations nobody can satisfy any more (at release, after
+// a fault) are impossible, with the reason naming the orderings.
+void Engine::check_separations(const std::vector<int>& reps) {
+  propagate_impossible(temporal_.unsatisfiable(reps));
+}
+
+void Engine::release_reservations(int action) {
+  for (int r : temporal_.release_reservations(action)) dirty_[r] = 1;
+}
+
+// A reserved robot that leaves for good: what it stays for can never start.
+void Engine::drop_reservations(int r) {
+  propagate_impossible(temporal_.drop_reservations(r));
 }
 
 void Engine::emit(EventKind kind, int r, int action, std::string detail) {

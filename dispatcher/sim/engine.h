@@ -12,7 +12,8 @@
 //            the static "can anybody ever do this" check at release.
 // external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
 // faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join).
-// temporal_demands.cc: separated actions and reserved (present) robots of temporal plans.
+// temporal_demands.cc: separated actions and reserved (present) robots of temporal plans - a
+//                     part with its own state (temporal_demands.h).
 // estimates.cc: expected finishes, robots' free times and the per-pair times of a round, for
 //               policies that value time (policies/timed_values.h) - a part with its own
 //               state (estimates.h), which reads the run's (run_state.h).
@@ -35,6 +36,7 @@
 #include "dispatcher/sim/result.h"
 #include "dispatcher/sim/run_state.h"
 #include "dispatcher/sim/simulator.h"
+#include "dispatcher/sim/temporal_demands.h"
 
 namespace fleetplan::dispatcher::sim_detail {
 
@@ -132,7 +134,7 @@ class Engine {
   void arrive(int robot);
   void finish(int robot);
   void advance(int robot);
-  int choose_target(const RobotRun& robot) const;
+  int choose_target(int robot) const;
   bool at_location(int robot, int action) const;
   void depart(int robot, int action);
   void start(int robot, int action);
@@ -146,7 +148,7 @@ class Engine {
   bool is_emergency(int action) const;
   bool ready(int action) const {
     return actions_[action].preds_left == 0 && actions_[action].start_waits == 0 &&
-           (actions_[action].companions.empty() || companions_present(action));
+           temporal_.companions_present(action);
   }
   // A timed ordering's `from` point was reached: its targets' counts go down; a held action
   // whose last end wait this was finishes now.
@@ -173,20 +175,10 @@ class Engine {
   int allocation_round();
   void assign(int robot, int rep);
 
-  // temporal_demands.cc: separation and reserved robots (temporal plans)
-  void index_temporal_demands(int task);
-  // Every companion step done and its robot waiting, reserved, at the action's location.
-  bool companions_present(int action) const;
-  // Whether robot r may not take the group `rep` stands for: it holds an action separated from
-  // a member, or it is the only robot left for such an action on offer.
-  bool separation_blocks(int robot, int rep) const;
-  // Why nobody can ever satisfy the group's separations (empty: somebody can).
-  std::string separation_conflict(int rep) const;
+  // What the temporal demands part (temporal_.*, temporal_demands.h) finds, acted on.
   void check_separations(const std::vector<int>& reps);  // impossible ones reported
-  void reserve(int robot, int step);                     // its companion step `step` is done
   void release_reservations(int action);                 // the action ended, or can never be done
   void drop_reservations(int robot);                     // it left for good
-  bool reserved_may_do(const RobotRun& robot, int action) const;
 
   // external.cc
   // keep_partial: a robot fault - its partly done work waits for it (ActionState::partial_robot)
@@ -226,6 +218,9 @@ class Engine {
   double wake_queued_ = -1;     // the latest kWake in the queue (no second one before it)
   int wakes_in_queue_ = 0;
   SimulationResult result_;
+  // Separations and reserved robots of temporal plans (temporal_demands.h).
+  TemporalDemands temporal_{TemporalDemands::View{scenario_, actions_, robots_, tasks_,
+                                                  [this](int r) { return may_serve(r); }}};
   // The times of rounds for policies that value time; reads the state above (estimates.h).
   Estimates estimates_{Estimates::View{scenario_, now_, actions_, robots_, tasks_,
                                        [this](int r) { return current_location(r); },

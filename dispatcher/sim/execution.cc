@@ -33,14 +33,14 @@ bool Engine::at_location(int r, int action) const {
 void Engine::advance(int r) {
   RobotRun& robot = robots_[r];
   if (robot.state == RobotState::kFailed) return;
-  int target = choose_target(robot);
+  int target = choose_target(r);
   if (robot.state == RobotState::kExecuting) {
     if (actions_[robot.target].holding) return;  // its time is over: nothing to preempt
-    if (!robot.reserved_for.empty()) return;     // reserved: no preemption either
+    if (temporal_.reserved(r)) return;           // reserved: no preemption either
     // Only a ready emergency action interrupts execution (preemption), and only of a normal one.
     if (target == robot.target || is_emergency(robot.target) || !is_emergency(target)) return;
     pause(r);
-    target = choose_target(robot);
+    target = choose_target(r);
   }
   if (robot.state == RobotState::kTravelling) {
     if (target == robot.target) return;
@@ -57,8 +57,7 @@ void Engine::advance(int r) {
     robot.target = -1;
     return;
   }
-  if (std::find(robot.reserved_for.begin(), robot.reserved_for.end(), target) !=
-      robot.reserved_for.end()) {
+  if (temporal_.reserved_for(r, target)) {
     // Reserved: to the action's location, and wait there until it ends.
     if (robot.state == RobotState::kWaiting && target == robot.target) return;
     robot.target = target;
@@ -179,7 +178,7 @@ void Engine::finish(int r) {
   robot.state = RobotState::kIdle;
   robot.target = -1;
   emit(EventKind::kCompleted, r, id);
-  reserve(r, id);            // a companion step: r stays for the action it serves
+  temporal_.reserve(r, id);  // a companion step: r stays for the action it serves
   release_reservations(id);  // robots reserved for this one are free
   for (int succ : state.successors) --actions_[succ].preds_left;
   step_done_for(state.task);

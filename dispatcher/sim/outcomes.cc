@@ -30,10 +30,8 @@ void Engine::finalize(bool stopped) {
       state.reason = fmt::format("task not released before the time limit {}", end);
     } else if (stopped) {
       state.reason = fmt::format("run stopped at the time limit {}{}", end, holder);
-    } else if (state.status == ActionStatus::kOpen && !state.separated.empty()) {
-      state.reason = fmt::format(
-          "never assigned: it must be on another robot than {} ({}), and no other robot took it",
-          actions_[state.separated.front().first].action->name, state.separated.front().second);
+    } else if (state.status == ActionStatus::kOpen && !temporal_.never_assigned_reason(id).empty()) {
+      state.reason = temporal_.never_assigned_reason(id);
     } else if (state.status == ActionStatus::kOpen) {
       state.reason =
           "never assigned: no round gave it to a robot (no positive value c * price_base * "
@@ -50,7 +48,7 @@ void Engine::finalize(bool stopped) {
           "never started: a timed ordering lets it start only after another action's start, "
           "which never came{}",
           holder);
-    } else if (!state.companions.empty() && !companions_present(id)) {
+    } else if (!temporal_.companions_present(id)) {
       state.reason = fmt::format(
           "never started: it needs {} present, and the robot reserved for that never stood at "
           "{}{}",

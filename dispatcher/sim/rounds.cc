@@ -203,7 +203,7 @@ int Engine::allocation_round() {
   for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
     const RobotRun& run = robots_[r];
     if (run.state == RobotState::kFailed) continue;
-    if (!run.reserved_for.empty()) continue;  // stays with an action (Action::present)
+    if (temporal_.reserved(r)) continue;  // stays with an action (Action::present)
     const int priority =
         run.target >= 0 ? static_cast<int>(scenario_.tasks[actions_[run.target].task].priority) : 1;
     Candidate candidate;
@@ -220,7 +220,7 @@ int Engine::allocation_round() {
   if (problem.may_defer && policy_->plans_ahead()) {
     for (int r = 0; r < static_cast<int>(robots_.size()); ++r) {
       const RobotRun& run = robots_[r];
-      if (!run.reserved_for.empty() || run.agenda.empty()) continue;
+      if (temporal_.reserved(r) || run.agenda.empty()) continue;
       if (run.state != RobotState::kTravelling && run.state != RobotState::kExecuting) continue;
       Candidate candidate;
       candidate.robot = r;
@@ -254,7 +254,7 @@ int Engine::allocation_round() {
       const double c = capable[r];
       if (c <= 0) continue;
       // Separated actions never on one robot at once: c = 0 for every policy (temporal plans).
-      if (separation_blocks(r, id)) continue;
+      if (temporal_.separation_blocks(r, id)) continue;
       problem.suitability(i, j) = c;
       if (distances) problem.distance(i, j) = bid_distance(origins[i], id);
     }
@@ -266,7 +266,7 @@ int Engine::allocation_round() {
     const int i = answer.robot_of_action[j];
     if (i < 0 || problem.robots[i].prospective) continue;  // kept on offer for a busy robot
     // A policy giving one robot two separated actions in a round: the second waits.
-    if (separation_blocks(problem.robots[i].robot, problem.actions[j].id)) continue;
+    if (temporal_.separation_blocks(problem.robots[i].robot, problem.actions[j].id)) continue;
     assign(problem.robots[i].robot, problem.actions[j].id);
     ++assigned;
   }

@@ -59,17 +59,8 @@ struct ActionState {
   std::vector<std::pair<int, bool>> on_end;
   bool start_announced = false;  // on_start applied (once, also if the action restarts)
   bool holding = false;          // its duration is over, it waits for end_waits
-  // Temporal plans (separation.h): actions that must never be on this one's robot while both are
-  // unfinished (required concurrency, a present robot's step), with the reason naming why.
-  std::vector<std::pair<int, std::string>> separated;
-  // Action::present: the companion steps (the present robots' steps before this action); it
-  // starts only when each one's robot stands reserved at its location. reserves_for: the
-  // actions this one is the companion step of - its robot is reserved for them once it is done.
-  // must_precede: actions whose start must come before this one's end (a robot reserved for it
-  // may still do those).
-  std::vector<int> companions;
-  std::vector<int> reserves_for;
-  std::vector<int> must_precede;
+  // A temporal plan's demands on this action (separations, companions) are the engine's
+  // TemporalDemands part's (temporal_demands.h).
 };
 
 struct RobotRun {
@@ -88,9 +79,6 @@ struct RobotRun {
   int segment_action = -1;
   std::vector<double> suitability;  // per capability id; 0 = lacks it
   int returns = 0;  // scenario `recover`/`join` events still to come: out of service for now only
-  // Actions (not its own) it must stay at, from its companion step's end until they end
-  // (Action::present): it takes no other work and waits at their location.
-  std::vector<int> reserved_for;
 };
 
 struct TaskRun {
@@ -102,7 +90,6 @@ struct TaskRun {
   bool done = false;
   bool missed = false;
   bool from_source = false;  // plan at release: its graph still comes from the task source
-  bool temporal = false;     // its graph asks something of the allocation (separation.h)
   std::string reason;        // why it has no actions: "not planned: ..."
   std::vector<int> awaits;   // steps of other tasks its completion waits for (Task::after)
   int plans = 1;             // its plans so far (replans.cc)
