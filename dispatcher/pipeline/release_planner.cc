@@ -358,11 +358,15 @@ std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
     const TaskPlanRequest& request = requests_[it->second];
     if (!request.goal.empty()) {
       if (!world_) continue;
-      out[t].world = world_.get();
       auto parsed = goals_.find(it->second);
       if (parsed == goals_.end()) {
-        parsed = goals_.emplace(it->second, world_->parse_goal(request.goal)).first;
+        try {
+          parsed = goals_.emplace(it->second, world_->parse_goal(request.goal)).first;
+        } catch (const planner::InputError&) {
+          continue;  // a goal that does not parse was never planned either: reported as such
+        }
       }
+      out[t].world = world_.get();
       out[t].goal = parsed->second;
       continue;
     }

@@ -292,6 +292,24 @@ TEST(LiveWorldTest, ATaskThatCanNoLongerBeDoneGetsTaskFailedAndTheSessionGoesOn)
   EXPECT_EQ(bridge.commands("task_done")[0]["task"], "g2");
 }
 
+// A goal that does not parse (an undefined predicate) gets task_failed at its release, and the
+// summary's execution check passes it over: no plan was made for it (a fuzz finding: the check
+// parsed the goal again and the exception ended the session).
+TEST(LiveWorldTest, AGoalThatDoesNotParseFailsItsTaskAndTheSummaryStillComes) {
+  LiveSession session(hospital(), LiveOptions{});
+  Bridge bridge(session);
+  const auto out = bridge.send(
+      {{"event", "task"}, {"time", 0}, {"task", {{"id", "x"}, {"goal", "(delivdtere ray pharmacy)"}}}});
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0]["command"], "task_failed");
+  EXPECT_NE(out[0]["reason"].get<std::string>().find("undefined predicate"), std::string::npos)
+      << out[0].dump();
+  bridge.run();
+  const Json summary = Json::parse(session.summary());
+  EXPECT_EQ(summary["command"], "summary");
+  EXPECT_TRUE(summary["execution_check"]["violations"].empty()) << summary.dump();
+}
+
 // The check replays the observations where they came: without them the steps of a task planned
 // from an observed world would not be possible; with a wrong report the check says so.
 TEST(LiveWorldTest, TheSessionsExecutionCheckReplaysTheObservations) {
