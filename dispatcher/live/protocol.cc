@@ -445,16 +445,22 @@ std::string LiveSession::summary() {
   j["robots"] = std::move(robots);
   if (planner_ && planner_->has_world()) {
     // As after a simulated run (fleetplan run): the steps replayed on the world, the invariants.
-    const Scenario dispatched = planner_->planned_scenario(dispatcher_->scenario(), 0);
-    const ExecutionReport check =
-        check_execution(dispatched, planner_->world_tasks(dispatcher_->scenario()), result,
-                        observations_);
-    std::vector<std::string> violations =
-        check_invariants(dispatched, result, /*listed_durations=*/false);
-    violations.insert(violations.end(), check.violations.begin(), check.violations.end());
-    for (const std::string& v : violations) spdlog::warn("execution check: {}", v);
-    j["execution_check"] = {
-        {"steps", check.steps}, {"goals", check.goals}, {"violations", violations}};
+    // A bug in the check must not cost the bridge its summary: it is reported in it instead.
+    try {
+      const Scenario dispatched = planner_->planned_scenario(dispatcher_->scenario(), 0);
+      const ExecutionReport check =
+          check_execution(dispatched, planner_->world_tasks(dispatcher_->scenario()), result,
+                          observations_);
+      std::vector<std::string> violations =
+          check_invariants(dispatched, result, /*listed_durations=*/false);
+      violations.insert(violations.end(), check.violations.begin(), check.violations.end());
+      for (const std::string& v : violations) spdlog::warn("execution check: {}", v);
+      j["execution_check"] = {
+          {"steps", check.steps}, {"goals", check.goals}, {"violations", violations}};
+    } catch (const std::exception& e) {
+      spdlog::error("execution check: internal error: {}", e.what());
+      j["execution_check"] = {{"error", std::string("internal error: ") + e.what()}};
+    }
   }
   ended_ = true;
   return number(dump_line(j));
