@@ -160,12 +160,9 @@ class TaskBuilder {
     a.effects = std::move(effects);
     a.num_variables = num_variables;
     if (num_variables < 0) {
-      a.num_variables = 0;
-      for (const auto& p : a.parameters) a.num_variables = std::max(a.num_variables, p.slot + 1);
-      note_slots(a.precondition, a.num_variables);
+      a.num_variables = slots(a.parameters, a.precondition);
       for (const auto& e : a.effects) {
-        for (const auto& p : e.variables) a.num_variables = std::max(a.num_variables, p.slot + 1);
-        note_slots(e.condition, a.num_variables);
+        a.num_variables = std::max(a.num_variables, slots(e.variables, e.condition));
       }
     }
     task_.actions.push_back(std::move(a));
@@ -177,12 +174,7 @@ class TaskBuilder {
     ax.predicate = pred.resolve([&](const std::string& n) { return task_.find_predicate(n); });
     ax.parameters = std::move(params);
     ax.body = std::move(body);
-    ax.num_variables = num_variables;
-    if (num_variables < 0) {
-      ax.num_variables = 0;
-      for (const auto& p : ax.parameters) ax.num_variables = std::max(ax.num_variables, p.slot + 1);
-      note_slots(ax.body, ax.num_variables);
-    }
+    ax.num_variables = num_variables < 0 ? slots(ax.parameters, ax.body) : num_variables;
     task_.axioms.push_back(std::move(ax));
   }
 
@@ -216,6 +208,13 @@ class TaskBuilder {
   }
   int object_index(const Ref& r) const {
     return r.resolve([&](const std::string& n) { return task_.find_object(n); });
+  }
+  // One more than the highest slot the variables and the formula use.
+  static int slots(const std::vector<Variable>& variables, const Formula& f) {
+    int n = 0;
+    for (const auto& p : variables) n = std::max(n, p.slot + 1);
+    note_slots(f, n);
+    return n;
   }
   static void note_slots(const Formula& f, int& n) {
     for (const auto& p : f.variables) n = std::max(n, p.slot + 1);
