@@ -70,6 +70,7 @@ int Engine::add_robot(Robot robot) {
     close_segment(r);  // its time out of service
     scenario_.robots[r] = std::move(robot);
     robots_[r] = RobotRun{};
+    temporal_.forget_robot(r);
   }
   robots_[r].position = scenario_.robots[r].start;
   robots_[r].state = RobotState::kIdle;

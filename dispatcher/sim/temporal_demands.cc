@@ -156,6 +156,10 @@ void TemporalDemands::reserve(int r, int step) {
   }
 }
 
+void TemporalDemands::forget_robot(int robot) {
+  if (robot < static_cast<int>(reserved_for_.size())) reserved_for_[robot].clear();
+}
+
 int TemporalDemands::reserved_target(int robot) const {
   const std::vector<int>& reserved = reservations(robot);
   return reserved.empty() ? -1 : reserved.front();

@@ -71,6 +71,7 @@ class TemporalDemands {
   // The robot left for good: what it stayed for can never start (returned).
   Impossible drop_reservations(int robot);
   bool reserved(int robot) const { return !reservations(robot).empty(); }
+  void forget_robot(int robot);  // it joins again afresh (live mode): no reservation is left
   int reserved_target(int robot) const;  // the first action it stays for, or -1
   bool reserved_for(int robot, int action) const;
   // A reserved robot may still do what must start before the action it stays for ends.
