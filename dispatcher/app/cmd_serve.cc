@@ -75,16 +75,7 @@ int run_serve(const CommandArgs& cmd) {
     return 0;
   }
   dispatcher::LiveSession session(std::move(fleet), live_options);
-  std::vector<std::string> replies;
-  while (!session.ended() && input.next(lines)) {
-    replies.clear();
-    for (const std::string& line : lines) {
-      if (session.ended()) break;  // an `end` in the batch: what follows it is not read
-      std::vector<std::string> out = session.handle_line(line);
-      replies.insert(replies.end(), out.begin(), out.end());
-    }
-    write(replies);
-  }
+  while (!session.ended() && input.next(lines)) write(session.handle_lines(lines));
   if (!vm.count("no-summary")) write({session.summary()});
   return 0;
 }

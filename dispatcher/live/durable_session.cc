@@ -4,7 +4,6 @@
 #include <spdlog/spdlog.h>
 
 #include <deque>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -46,14 +45,7 @@ std::vector<std::string> DurableSession::handle_lines(const std::vector<std::str
                                             kMaxBatch));
   }
   journal_.append(lines);  // write-ahead: durable before anything they cause is written
-  std::vector<std::string> out;
-  for (const std::string& line : lines) {
-    if (session_->ended()) break;  // an `end` in the batch: what follows it is not read
-    std::vector<std::string> replies = session_->handle_line(line);
-    out.insert(out.end(), std::make_move_iterator(replies.begin()),
-               std::make_move_iterator(replies.end()));
-  }
-  return out;
+  return session_->handle_lines(lines);
 }
 
 }  // namespace fleetplan::dispatcher

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <regex>
 #include <set>
@@ -417,6 +418,17 @@ std::string LiveSession::world_reply() const {
   }
   j["in_flight"] = std::move(steps);
   return dump_line(j);
+}
+
+std::vector<std::string> LiveSession::handle_lines(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines) {
+    if (ended_) break;
+    std::vector<std::string> replies = handle_line(line);
+    out.insert(out.end(), std::make_move_iterator(replies.begin()),
+               std::make_move_iterator(replies.end()));
+  }
+  return out;
 }
 
 std::string LiveSession::summary() {

@@ -49,6 +49,9 @@ class LiveSession {
   // One input line -> the lines to write (commands, or one error reply). Blank lines and lines
   // starting with '#' are ignored. Never throws for bad input.
   std::vector<std::string> handle_line(std::string_view line);
+  // A batch of lines (line_batches.h) in order: their replies, one after another. Lines after
+  // an `end` are not read.
+  std::vector<std::string> handle_lines(const std::vector<std::string>& lines);
   bool ended() const { return ended_; }  // after an `end` event
   std::uint64_t last_seq() const { return last_seq_; }
   std::uint64_t lines_written() const { return written_; }

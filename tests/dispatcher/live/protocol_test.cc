@@ -121,6 +121,17 @@ TEST_F(ProtocolTest, EndStopsTheSession) {
   EXPECT_TRUE(session.ended());
 }
 
+// A batch is answered line by line, and what follows an `end` in it is not read.
+TEST_F(ProtocolTest, ABatchIsAnsweredInOrderUpToItsEnd) {
+  const auto out = session.handle_lines(
+      {R"({"event":"tick","time":"soon"})", R"({"event":"tick","time":"later"})",
+       R"({"event":"end"})", R"({"event":"tick","time":"never read"})"});
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NE(out[0].find("'soon'"), std::string::npos) << out[0];
+  EXPECT_NE(out[1].find("'later'"), std::string::npos) << out[1];
+  EXPECT_TRUE(session.ended());
+}
+
 // No line ends the session (docs/live.md, "Limits"): numbers out of range or beyond 1e12, lines
 // nested too deep or too long, invalid UTF-8 - each gets one error reply and changes nothing.
 TEST_F(ProtocolTest, LinesPastTheLimitsGetAnErrorAndTheSessionGoesOn) {
