@@ -285,6 +285,14 @@ std::vector<std::string> ReleasePlanner::facts(const RunProgress& progress) {
   return world_->facts(current(progress, run));
 }
 
+const planner::Formula& ReleasePlanner::goal_of(int request) {
+  auto parsed = goals_.find(request);
+  if (parsed == goals_.end()) {
+    parsed = goals_.emplace(request, world_->parse_goal(requests_[request].goal)).first;
+  }
+  return parsed->second;
+}
+
 std::vector<TaskDependency> ReleasePlanner::dependencies(const std::string& task_id, int index,
                                                          const ActionGraph& graph,
                                                          const RunProgress& progress, int run) {
@@ -295,12 +303,7 @@ std::vector<TaskDependency> ReleasePlanner::dependencies(const std::string& task
     mine.push_back(world_->access(step));
     mine_own.push_back(world_->access(step, /*own=*/true));
   }
-  const int request = request_of_.at(task_id);
-  auto parsed = goals_.find(request);
-  if (parsed == goals_.end()) {
-    parsed = goals_.emplace(request, world_->parse_goal(requests_[request].goal)).first;
-  }
-  const StepAccess goal = world_->access(parsed->second);
+  const StepAccess goal = world_->access(goal_of(request_of_.at(task_id)));
   std::vector<TaskDependency> out;
   const std::map<int, Given>& given = runs_[run];
   for (const auto& [task, action_index] : progress.in_flight) {
@@ -358,16 +361,12 @@ std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
     const TaskPlanRequest& request = requests_[it->second];
     if (!request.goal.empty()) {
       if (!world_) continue;
-      auto parsed = goals_.find(it->second);
-      if (parsed == goals_.end()) {
-        try {
-          parsed = goals_.emplace(it->second, world_->parse_goal(request.goal)).first;
-        } catch (const planner::InputError&) {
-          continue;  // a goal that does not parse was never planned either: reported as such
-        }
+      try {
+        out[t].goal = goal_of(it->second);
+      } catch (const planner::InputError&) {
+        continue;  // a goal that does not parse was never planned either: reported as such
       }
       out[t].world = world_.get();
-      out[t].goal = parsed->second;
       continue;
     }
     // A problem file: its own objects and :init, its own world (docs/world.md).

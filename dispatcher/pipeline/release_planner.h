@@ -147,6 +147,9 @@ class ReleasePlanner {
   WorldState& current(const RunProgress& progress, int run);
   // The world of the run when task `index` is released: current(), then the steps in flight.
   WorldState projection(const RunProgress& progress, int run);
+  // A goal request's goal, parsed in world_ once (goals_). Throws planner::InputError when it
+  // does not parse.
+  const planner::Formula& goal_of(int request);
   std::vector<TaskDependency> dependencies(const std::string& task_id, int index,
                                            const ActionGraph& graph,
                                            const RunProgress& progress, int run);

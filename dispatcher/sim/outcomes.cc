@@ -30,12 +30,13 @@ void Engine::finalize(bool stopped) {
       state.reason = fmt::format("task not released before the time limit {}", end);
     } else if (stopped) {
       state.reason = fmt::format("run stopped at the time limit {}{}", end, holder);
-    } else if (state.status == ActionStatus::kOpen && !temporal_.never_assigned_reason(id).empty()) {
-      state.reason = temporal_.never_assigned_reason(id);
     } else if (state.status == ActionStatus::kOpen) {
-      state.reason =
-          "never assigned: no round gave it to a robot (no positive value c * price_base * "
-          "Priority - d, or every robot that could do it stayed busy)";
+      state.reason = temporal_.never_assigned_reason(id);  // a separation, if that was it
+      if (state.reason.empty()) {
+        state.reason =
+            "never assigned: no round gave it to a robot (no positive value c * price_base * "
+            "Priority - d, or every robot that could do it stayed busy)";
+      }
     } else if (state.holding) {
       state.reason = fmt::format(
           "executed but never finished: a timed ordering keeps it running until an action that "
