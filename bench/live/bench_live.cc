@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
       "side", po::value(&session.side)->default_value(session.side), "the map is side x side")(
       "rate", po::value<double>()->default_value(0),
       "--load: events per second written (0: as fast as the server reads)")(
-      "write-session", "--load: only write the session (DIR/fleet.yaml, DIR/session.jsonl) to "
+      "write-session",
+      "--load: only write the session (DIR/fleet.yaml, DIR/session.jsonl) to "
       "replay by hand, e.g. under a profiler: fleetplan serve DIR/fleet.yaml < DIR/session.jsonl");
   po::variables_map vm;
   if (const int code = parse_command_line(argc, argv, options, "bench_live", vm); code >= 0) {

@@ -25,8 +25,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -670,7 +670,8 @@ int main(int argc, char** argv) {
   std::vector<FamilyResult> results;
   bool failed = false;
   for (const WorkloadFamily& family : families) {
-    results.push_back(run_family(family, first_seed, seeds, policies, specs, jobs, progress, report));
+    results.push_back(
+        run_family(family, first_seed, seeds, policies, specs, jobs, progress, report));
     print_family(results.back(), policies);
     std::cout.flush();
     for (const std::vector<Run>& runs : results.back().runs) {

@@ -41,8 +41,8 @@ DurableSession::DurableSession(Fleet fleet, LiveOptions options, const std::stri
 
 std::vector<std::string> DurableSession::handle_lines(const std::vector<std::string>& lines) {
   if (lines.size() > kMaxBatch) {
-    throw std::invalid_argument(fmt::format("a batch of {} lines (at most {})", lines.size(),
-                                            kMaxBatch));
+    throw std::invalid_argument(
+        fmt::format("a batch of {} lines (at most {})", lines.size(), kMaxBatch));
   }
   journal_.append(lines);  // write-ahead: durable before anything they cause is written
   return session_->handle_lines(lines);

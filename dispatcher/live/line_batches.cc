@@ -14,7 +14,9 @@ constexpr std::size_t kReadBytes = 1 << 16;
 }
 
 LineBatches::LineBatches(int fd, std::size_t limit, std::size_t max_lines, std::size_t max_bytes)
-    : fd_(fd), limit_(limit), max_lines_(std::max<std::size_t>(1, max_lines)),
+    : fd_(fd),
+      limit_(limit),
+      max_lines_(std::max<std::size_t>(1, max_lines)),
       max_bytes_(max_bytes) {}
 
 bool LineBatches::fill() {

@@ -29,9 +29,9 @@ class LineBatches {
 
   int fd_;
   std::size_t limit_, max_lines_, max_bytes_;
-  std::string buffer_;        // bytes read; buffer_[at_..] not yet looked at
+  std::string buffer_;  // bytes read; buffer_[at_..] not yet looked at
   std::size_t at_ = 0;
-  std::string partial_;       // the line being read (at most limit_ + 1 bytes of it)
+  std::string partial_;             // the line being read (at most limit_ + 1 bytes of it)
   std::size_t partial_length_ = 0;  // its whole length so far
   bool ended_ = false;
 };

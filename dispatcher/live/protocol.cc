@@ -52,7 +52,9 @@ YAML::Node yaml_of(const Json& j) {
 // made from the JSON has no positions, so the line is read again - for errors only. A field
 // that is missing: the column of the deepest part there is (the map it is missing from).
 int column_of(std::string_view line, const std::string& field) {
-  const auto column = [](const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().column + 1; };
+  const auto column = [](const YAML::Node& n) {
+    return n.Mark().is_null() ? 0 : n.Mark().column + 1;
+  };
   try {
     YAML::Node node = YAML::Load(std::string(line));
     static const std::regex part_re(R"(([^.\[\]]+)|\[(\d+)\])");
@@ -256,8 +258,8 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
   } catch (const planner::InputError& e) {
     out.clear();
     const auto [field, text] = split_field(e.message());
-    out.push_back(error_reply(field, text, e.where().column > 0 ? e.where().column
-                                                                 : column_of(line, field)));
+    out.push_back(
+        error_reply(field, text, e.where().column > 0 ? e.where().column : column_of(line, field)));
   } catch (const std::exception& e) {
     // A bug, not the input's fault - still no line ends the session: it is reported, logged,
     // and the next line is read.
@@ -460,9 +462,8 @@ std::string LiveSession::summary() {
     // A bug in the check must not cost the bridge its summary: it is reported in it instead.
     try {
       const Scenario dispatched = planner_->planned_scenario(dispatcher_->scenario(), 0);
-      const ExecutionReport check =
-          check_execution(dispatched, planner_->world_tasks(dispatcher_->scenario()), result,
-                          observations_);
+      const ExecutionReport check = check_execution(
+          dispatched, planner_->world_tasks(dispatcher_->scenario()), result, observations_);
       std::vector<std::string> violations =
           check_invariants(dispatched, result, /*listed_durations=*/false);
       violations.insert(violations.end(), check.violations.begin(), check.violations.end());

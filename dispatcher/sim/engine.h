@@ -222,10 +222,9 @@ class Engine {
   TemporalDemands temporal_{TemporalDemands::View{scenario_, actions_, robots_, tasks_,
                                                   [this](int r) { return may_serve(r); }}};
   // The times of rounds for policies that value time; reads the state above (estimates.h).
-  Estimates estimates_{Estimates::View{scenario_, now_, actions_, robots_, tasks_,
-                                       [this](int r) { return current_location(r); },
-                                       [this](int a) { return ready(a); },
-                                       [this](int r) { return may_serve(r); }}};
+  Estimates estimates_{Estimates::View{
+      scenario_, now_, actions_, robots_, tasks_, [this](int r) { return current_location(r); },
+      [this](int a) { return ready(a); }, [this](int r) { return may_serve(r); }}};
 };
 
 }  // namespace fleetplan::dispatcher::sim_detail

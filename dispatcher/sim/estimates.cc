@@ -184,7 +184,7 @@ void Estimates::group_extent(int rep, double* duration, double* distance) const 
     *duration += view_.actions[group[k]].remaining;
     if (k > 0) {
       *distance += view_.scenario.map.distance(view_.actions[group[k - 1]].action->location,
-                                          view_.actions[group[k]].action->location);
+                                               view_.actions[group[k]].action->location);
     }
   }
 }
@@ -258,19 +258,21 @@ void Estimates::fill_round_times(RoundProblem& problem) {
                               held >= 0 && !action_ready;
       if (after_held) {
         // An executing robot is preempted only for a ready emergency: it finishes first.
-        arrival = expected_finish(held) + travel_minutes(r, view_.actions[held].action->location, where);
+        arrival =
+            expected_finish(held) + travel_minutes(r, view_.actions[held].action->location, where);
       }
       problem.arrival(i, j) = arrival;
       problem.span(i, j) = group_duration[j] + (speed > 0 ? group_distance[j] / speed : 0);
       if (held >= 0 && !after_held) {
         const int last = view_.actions[id].group.back();
-        const double back =
-            std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +
-            travel_minutes(r, view_.actions[last].action->location, view_.actions[held].action->location);
+        const double back = std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +
+                            travel_minutes(r, view_.actions[last].action->location,
+                                           view_.actions[held].action->location);
         // The held action would have started at its ready time (a waiting robot is there), or
         // goes on now (an executing one is paused).
-        const double would_start =
-            run.state == RobotState::kExecuting ? view_.now : std::max(view_.now, expected_ready(held));
+        const double would_start = run.state == RobotState::kExecuting
+                                       ? view_.now
+                                       : std::max(view_.now, expected_ready(held));
         problem.delay(i, j) = std::max(0.0, back - would_start);
       }
     }

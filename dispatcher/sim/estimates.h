@@ -40,8 +40,8 @@ class Estimates {
     const std::vector<RobotRun>& robots;
     const std::vector<TaskRun>& tasks;
     std::function<Location(int robot)> current_location;
-    std::function<bool(int action)> ready;       // its predecessors and companions are there
-    std::function<bool(int robot)> may_serve;    // in service, or out with a return to come
+    std::function<bool(int action)> ready;     // its predecessors and companions are there
+    std::function<bool(int robot)> may_serve;  // in service, or out with a return to come
   };
   explicit Estimates(View view) : view_(std::move(view)) {}
 

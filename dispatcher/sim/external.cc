@@ -22,14 +22,13 @@ void Engine::advance_to(double time) {
     // robot's estimated arrival may pass unreported), so a round asking for another soon
     // after could repeat all the way to a far clock. The wakes due before the next other event
     // (or the new time) are one round, then.
-    while (!queue_.empty() && queue_.top().kind == QueuedKind::kWake &&
-           queue_.top().time <= time) {
+    while (!queue_.empty() && queue_.top().kind == QueuedKind::kWake && queue_.top().time <= time) {
       queue_.pop();
       --wakes_in_queue_;
     }
-    const double at = std::min(
-        !queue_.empty() && queue_.top().time <= time ? queue_.top().time : time,
-        std::max(now_, scenario_.time_limit));
+    const double at =
+        std::min(!queue_.empty() && queue_.top().time <= time ? queue_.top().time : time,
+                 std::max(now_, scenario_.time_limit));
     push(at, QueuedKind::kWake, 0, 0);
     wake_queued_ = at;
     process_batch();  // its new wakes come after `at`

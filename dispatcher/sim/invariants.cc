@@ -328,9 +328,9 @@ void timed_orderings_kept(const Task& task, const RunIndex& run, const Fail& fai
     const double from_point = o.from_end ? from->end : from->start;
     const double to_point = o.to_end ? to->end : to->start;
     if ((o.from_end && !from->done) || (from->done && to_point < from_point - kSlack)) {
-      fail(fmt::format("{}/{} {} at {} before {}/{} {} at {} (timed ordering)", task.id,
-                       to->action, o.to_end ? "ended" : "started", to_point, task.id,
-                       from->action, o.from_end ? "ended" : "started", from_point));
+      fail(fmt::format("{}/{} {} at {} before {}/{} {} at {} (timed ordering)", task.id, to->action,
+                       o.to_end ? "ended" : "started", to_point, task.id, from->action,
+                       o.from_end ? "ended" : "started", from_point));
     }
   }
 }
@@ -363,8 +363,7 @@ RunIndex index_run(const SimulationResult& result) {
 
 }  // namespace
 
-std::vector<std::string> check_invariants(const Scenario& scenario,
-                                          const SimulationResult& result,
+std::vector<std::string> check_invariants(const Scenario& scenario, const SimulationResult& result,
                                           bool listed_durations) {
   std::vector<std::string> problems;
   const Fail fail = [&](std::string message) { problems.push_back(std::move(message)); };

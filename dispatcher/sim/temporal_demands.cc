@@ -183,10 +183,9 @@ TemporalDemands::Impossible TemporalDemands::drop_reservations(int r) {
   if (view_.may_serve(r) || !reserved(r)) return work;
   for (int action : reserved_for_[r]) {
     if (view_.actions[action].started) continue;
-    const std::string why =
-        fmt::format("it needs {} present, and {}, reserved for it, left the fleet",
-                    fmt::join(view_.actions[action].action->present, ", "),
-                    view_.scenario.robots[r].name);
+    const std::string why = fmt::format(
+        "it needs {} present, and {}, reserved for it, left the fleet",
+        fmt::join(view_.actions[action].action->present, ", "), view_.scenario.robots[r].name);
     work.emplace_back(action, why);  // and with it its binding group and successors
   }
   reserved_for_[r].clear();

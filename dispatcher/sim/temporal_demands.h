@@ -47,7 +47,9 @@ class TemporalDemands {
   // Task t's actions were indexed (global ids in tasks[t].actions): its separations, companion
   // steps and what must precede its actions' ends.
   void index_task(int t);
-  bool temporal(int task) const { return task < static_cast<int>(temporal_.size()) && temporal_[task]; }
+  bool temporal(int task) const {
+    return task < static_cast<int>(temporal_.size()) && temporal_[task];
+  }
 
   // Every companion step done and its robot waiting, reserved, at the action's location (true
   // for an action without companions).
@@ -80,7 +82,7 @@ class TemporalDemands {
  private:
   struct ActionDemands {
     std::vector<std::pair<int, std::string>> separated;  // never on its robot at once, and why
-    std::vector<int> companions;    // the present robots' steps before it
+    std::vector<int> companions;                         // the present robots' steps before it
     std::vector<int> reserves_for;  // the actions this one is the companion step of
     std::vector<int> must_precede;  // actions whose start must come before its end
   };
@@ -88,7 +90,7 @@ class TemporalDemands {
   const std::vector<int>& reservations(int robot) const;
 
   View view_;
-  std::vector<ActionDemands> actions_;  // per global action id (ids past the end: none)
+  std::vector<ActionDemands> actions_;          // per global action id (ids past the end: none)
   std::vector<std::vector<int>> reserved_for_;  // per robot
   std::vector<char> temporal_;  // per task: its graph asks something of the allocation
 };

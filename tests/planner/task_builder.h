@@ -25,8 +25,8 @@ namespace fleetplan::planner::testing {
 
 // A type, object, predicate or function: by name (looked up in the task) or by index.
 struct Ref {
-  Ref(int i) : index(i) {}  // NOLINT: implicit on purpose
-  Ref(const char* n) : name(n) {}  // NOLINT
+  Ref(int i) : index(i) {}                    // NOLINT: implicit on purpose
+  Ref(const char* n) : name(n) {}             // NOLINT
   Ref(std::string n) : name(std::move(n)) {}  // NOLINT
   template <class Find>
   int resolve(Find find) const {
@@ -115,8 +115,7 @@ class TaskBuilder {
   void objects(const Ref& type, const std::vector<std::string>& names) {
     for (const auto& n : names) object(n, type);
   }
-  int predicate(const std::string& name, const std::vector<Ref>& types = {},
-                bool derived = false) {
+  int predicate(const std::string& name, const std::vector<Ref>& types = {}, bool derived = false) {
     Predicate p{name, {}, derived};
     for (std::size_t i = 0; i < types.size(); ++i) {
       p.parameters.push_back(
@@ -168,8 +167,7 @@ class TaskBuilder {
     task_.actions.push_back(std::move(a));
     return task_.actions.back();
   }
-  void axiom(const Ref& pred, std::vector<Variable> params, Formula body,
-             int num_variables = -1) {
+  void axiom(const Ref& pred, std::vector<Variable> params, Formula body, int num_variables = -1) {
     Axiom ax;
     ax.predicate = pred.resolve([&](const std::string& n) { return task_.find_predicate(n); });
     ax.parameters = std::move(params);
@@ -184,8 +182,8 @@ class TaskBuilder {
     task_.init.push_back(std::move(a));
   }
   void value(const Ref& function, const std::vector<Ref>& args, double v) {
-    FunctionValue fv{function.resolve([&](const std::string& n) { return task_.find_function(n); }),
-                     {}, v};
+    FunctionValue fv{
+        function.resolve([&](const std::string& n) { return task_.find_function(n); }), {}, v};
     for (const Ref& o : args) fv.args.push_back(object_index(o));
     task_.init_values.push_back(std::move(fv));
   }

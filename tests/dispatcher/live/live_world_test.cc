@@ -298,8 +298,9 @@ TEST(LiveWorldTest, ATaskThatCanNoLongerBeDoneGetsTaskFailedAndTheSessionGoesOn)
 TEST(LiveWorldTest, AGoalThatDoesNotParseFailsItsTaskAndTheSummaryStillComes) {
   LiveSession session(hospital(), LiveOptions{});
   Bridge bridge(session);
-  const auto out = bridge.send(
-      {{"event", "task"}, {"time", 0}, {"task", {{"id", "x"}, {"goal", "(delivdtere ray pharmacy)"}}}});
+  const auto out = bridge.send({{"event", "task"},
+                                {"time", 0},
+                                {"task", {{"id", "x"}, {"goal", "(delivdtere ray pharmacy)"}}}});
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0]["command"], "task_failed");
   EXPECT_NE(out[0]["reason"].get<std::string>().find("undefined predicate"), std::string::npos)
@@ -353,9 +354,9 @@ TEST(LiveWorldTest, TheExecutionCheckFindsAStepTheObservedWorldDidNotAllow) {
 TEST(LiveWorldTest, AClockFarAheadIsAnsweredAtOnce) {
   for (const double far : {999999999.0, 999999999999.0}) {
     SCOPED_TRACE(far);
-    LiveSession session(read_fleet_file(std::string(FLEETPLAN_SOURCE_DIR) +
-                                        "/problems/e2e/hospital-world.yaml"),
-                        LiveOptions{});
+    LiveSession session(
+        read_fleet_file(std::string(FLEETPLAN_SOURCE_DIR) + "/problems/e2e/hospital-world.yaml"),
+        LiveOptions{});
     Bridge bridge(session);
     bridge.send({{"event", "tick"}, {"time", 0}});
     const auto out = bridge.send({{"event", "tick"}, {"time", far}});

@@ -123,9 +123,9 @@ TEST_F(ProtocolTest, EndStopsTheSession) {
 
 // A batch is answered line by line, and what follows an `end` in it is not read.
 TEST_F(ProtocolTest, ABatchIsAnsweredInOrderUpToItsEnd) {
-  const auto out = session.handle_lines(
-      {R"({"event":"tick","time":"soon"})", R"({"event":"tick","time":"later"})",
-       R"({"event":"end"})", R"({"event":"tick","time":"never read"})"});
+  const auto out = session.handle_lines({R"({"event":"tick","time":"soon"})",
+                                         R"({"event":"tick","time":"later"})", R"({"event":"end"})",
+                                         R"({"event":"tick","time":"never read"})"});
   ASSERT_EQ(out.size(), 2u);
   EXPECT_NE(out[0].find("'soon'"), std::string::npos) << out[0];
   EXPECT_NE(out[1].find("'later'"), std::string::npos) << out[1];
