@@ -8,6 +8,7 @@ add_library(fleetplan_sim
   execution.cc
   external.cc
   faults.cc
+  offers.cc
   rounds.cc
   outcomes.cc
   metrics.cc

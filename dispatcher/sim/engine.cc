@@ -9,20 +9,32 @@
 #include <stdexcept>
 
 namespace fleetplan::dispatcher::sim_detail {
+namespace {
+
+double default_epsilon(const Scenario& scenario) {
+  if (scenario.auction.epsilon > 0) return scenario.auction.epsilon;
+  return 1.0 / (static_cast<double>(scenario.robots.size()) + 1);
+}
+
+}  // namespace
 
 Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool external_execution)
     : scenario_(scenario),
       options_(options),
       external_(external_execution),
-      policy_(options.policy == "auction" ? make_auction_policy(options.auction)
-                                          : make_policy(options.policy)) {
+      offers_{
+          Offers::View{scenario_, now_, actions_, robots_, temporal_, estimates_,
+                       [this](int r) { return current_location(r); },
+                       [this](int a) { return ready(a); }, [this](int r) { return may_serve(r); }},
+          options.policy == "auction" ? make_auction_policy(options.auction)
+                                      : make_policy(options.policy),
+          default_epsilon(scenario)} {
   const int fleet = static_cast<int>(scenario_.robots.size());
-  epsilon_ = scenario_.auction.epsilon > 0 ? scenario_.auction.epsilon : 1.0 / (fleet + 1);
   robots_.resize(fleet);
   dirty_.assign(fleet, 0);
   for (int r = 0; r < fleet; ++r) {
     robots_[r].position = scenario_.robots[r].start;
-    index_robot(r);
+    offers_.index_robot(r);
   }
   // Plan at release: a task's actions are indexed when the source gives its graph.
   if (options_.task_source) {
@@ -37,7 +49,7 @@ Engine::Engine(const Scenario& scenario, const SimulationOptions& options, bool 
   }
   schedule_fleet_events();
   schedule_action_failures();
-  result_.policy = policy_->name();
+  result_.policy = offers_.policy().name();
   result_.scenario = scenario_.name;
 }
 
@@ -99,7 +111,7 @@ int Engine::index_actions(int t, const ActionGraph& graph) {
   for (int a : order) {
     ActionState& rep = actions_[base + a];
     for (int member : rep.group) {
-      const int id = capability_id(actions_[member].action->capability);
+      const int id = offers_.capability_id(actions_[member].action->capability);
       if (std::find(rep.capability_ids.begin(), rep.capability_ids.end(), id) ==
           rep.capability_ids.end()) {
         rep.capability_ids.push_back(id);
@@ -120,7 +132,7 @@ SimulationResult Engine::run() {
     if (queue_.empty()) {
       // Quiet fleet, free actions left: one more round, in which nothing may be put off (the
       // queue is empty: no event would follow, rounds.cc); the run ends if nobody takes any.
-      if (open_reps_.empty() || allocation_round() == 0) break;
+      if (!offers_.any_open() || allocation_round() == 0) break;
       settle(false);
     } else if (queue_.top().kind == QueuedKind::kRobotEvent && !work_left()) {
       break;  // only fleet events are left, and no work they could change (faults.cc)
@@ -166,7 +178,7 @@ bool Engine::process_batch() {
           arrive(event.index);
           // A robot that plans ahead may have been promised work for when it is free: if it
           // waits on arrival, it is (simulator.h).
-          trigger = trigger || policy_->plans_ahead();
+          trigger = trigger || offers_.policy().plans_ahead();
         }
         break;
       case QueuedKind::kRobotEvent:
@@ -201,7 +213,7 @@ void Engine::settle(bool trigger) {
       advance(r);
     }
   }
-  if (trigger && !open_reps_.empty()) allocation_round();
+  if (trigger && offers_.any_open()) allocation_round();
   // Until nobody is left to re-decide: a start can make another action ready (a timed ordering;
   // without timed orderings this runs once).
   for (bool again = true; again;) {
@@ -386,7 +398,7 @@ void Engine::offer(int t) {
   }
   std::sort(reps.begin(), reps.end(),
             [&](int a, int b) { return actions_[a].topo_rank < actions_[b].topo_rank; });
-  open_reps_.insert(open_reps_.end(), reps.begin(), reps.end());
+  offers_.open(reps);
   if (task.left == 0) {  // an empty task is done on release
     task.done = true;
     task.completion = now_;

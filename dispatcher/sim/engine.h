@@ -8,8 +8,9 @@
 // and preemption are the same code in both (simulator.h lists the rules).
 //
 // engine.cc: the event loop, robot movement and execution, task bookkeeping.
-// rounds.cc: building a policy's RoundProblem from the fleet's state and applying its answer;
-//            the static "can anybody ever do this" check at release.
+// rounds.cc: applying a round's answer; what nobody can do, propagated.
+// offers.cc: what is on offer, who can ever do it (the check at release), and the round's
+//            RoundProblem built from the fleet's state - a part with its own state (offers.h).
 // external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
 // faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join).
 // temporal_demands.cc: separated actions and reserved (present) robots of temporal plans - a
@@ -33,6 +34,7 @@
 #include "dispatcher/model/scenario.h"
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/estimates.h"
+#include "dispatcher/sim/offers.h"
 #include "dispatcher/sim/result.h"
 #include "dispatcher/sim/run_state.h"
 #include "dispatcher/sim/simulator.h"
@@ -154,22 +156,9 @@ class Engine {
   // whose last end wait this was finishes now.
   void reach_timed(const std::vector<std::pair<int, bool>>& targets);
 
-  // rounds.cc
-  int capability_id(const std::string& name);
-  void index_robot(int robot);
-  void compute_offer(int rep, std::string* reason);
+  // rounds.cc: what the offers part (offers_) finds, acted on.
   void mark_impossible(int task);
   void propagate_impossible(std::vector<std::pair<int, std::string>> work);
-  bool can_ever_do(int robot, int rep) const;
-  // d_ij of a round: from where the robot is (a fixed robot from its place; mid-trip on a road
-  // map, the rest of the trip plus the way on from its end). The origin once per robot.
-  struct BidOrigin {
-    Location from;
-    double trip_rest = 0;  // map units
-    bool fixed = false;
-  };
-  BidOrigin bid_origin(int robot) const;
-  double bid_distance(const BidOrigin& origin, int action) const;
   // Returns the number of assignments made. In a simulation whose queue holds no event but
   // requested rounds (a quiet fleet's last round) nothing may be put off (RoundProblem::may_defer).
   int allocation_round();
@@ -199,8 +188,6 @@ class Engine {
   Scenario scenario_;  // own copy: live mode appends tasks and robots
   SimulationOptions options_;
   bool external_ = false;
-  std::unique_ptr<Policy> policy_;
-  double epsilon_ = 0;
   double now_ = 0;
   std::vector<std::pair<int, int>> done_steps_;  // (task, action) in the order they finished
   std::deque<ActionGraph> replanned_graphs_;     // the graphs of plans made again (stable)
@@ -211,9 +198,6 @@ class Engine {
   std::vector<ActionState> actions_;
   std::vector<RobotRun> robots_;
   std::vector<TaskRun> tasks_;
-  std::vector<std::string> capability_names_;
-  std::map<std::string, int> capability_ids_;
-  std::vector<int> open_reps_;  // offered group representatives, in release order
   std::vector<char> dirty_;     // robots to re-decide after this batch
   double wake_queued_ = -1;     // the latest kWake in the queue (no second one before it)
   int wakes_in_queue_ = 0;
@@ -225,6 +209,8 @@ class Engine {
   Estimates estimates_{Estimates::View{
       scenario_, now_, actions_, robots_, tasks_, [this](int r) { return current_location(r); },
       [this](int a) { return ready(a); }, [this](int r) { return may_serve(r); }}};
+  // What is on offer, who can do it, and the rounds (offers.h); the policy is its.
+  Offers offers_;
 };
 
 }  // namespace fleetplan::dispatcher::sim_detail

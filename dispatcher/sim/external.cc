@@ -73,15 +73,10 @@ int Engine::add_robot(Robot robot) {
   }
   robots_[r].position = scenario_.robots[r].start;
   robots_[r].state = RobotState::kIdle;
-  index_robot(r);
+  offers_.index_robot(r);
   emit(EventKind::kRobotJoined, r, -1);
   // The new robot may be able to do what is on offer, and what nobody could do so far.
-  for (int id : open_reps_) {
-    ActionState& rep = actions_[id];
-    if (rep.status != ActionStatus::kOpen) continue;
-    rep.suitability.resize(robots_.size(), 0.0);
-    rep.suitability[r] = can_ever_do(r, id) ? robots_[r].suitability[rep.capability_ids[0]] : 0.0;
-  }
+  offers_.robot_joined(r);
   settle(true);
   return r;
 }
@@ -99,7 +94,7 @@ void Engine::report_arrival(int r) {
                                             scenario_.robots[r].name, to_string(robots_[r].state)));
   }
   arrive(r);
-  settle(policy_->plans_ahead());  // as in the simulation (engine.cc)
+  settle(offers_.policy().plans_ahead());  // as in the simulation (engine.cc)
 }
 
 void Engine::report_finished(int r) {
@@ -203,17 +198,14 @@ void Engine::reoffer(int old_rep) {
     actions_[rep].capability_ids = actions_[old_rep].capability_ids;
     for (int member : left) actions_[member].group_rep = rep;
   }
-  std::string why;
-  compute_offer(rep, &why);
+  const std::string why = offers_.compute(rep);
   if (!why.empty()) {
     std::vector<std::pair<int, std::string>> work;
     for (int member : left) work.emplace_back(member, why);
     propagate_impossible(std::move(work));
     return;
   }
-  if (std::find(open_reps_.begin(), open_reps_.end(), rep) == open_reps_.end()) {
-    open_reps_.push_back(rep);
-  }
+  offers_.open_once(rep);
 }
 
 SimulationResult Engine::finish_run() {

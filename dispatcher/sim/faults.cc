@@ -134,20 +134,11 @@ void Engine::take_out_of_service(int r, const std::string& reason, bool keep_par
   ++robot.token;
   dirty_[r] = 0;
   open_segment(r, SegmentKind::kDown, -1);
-  std::vector<std::pair<int, std::string>> work;
-  for (int id : open_reps_) {
-    if (actions_[id].status != ActionStatus::kOpen) continue;
-    std::string why;
-    compute_offer(id, &why);
-    if (!why.empty()) {
-      for (int member : actions_[id].group) work.emplace_back(member, why);
-    }
-  }
-  propagate_impossible(std::move(work));
+  propagate_impossible(offers_.recheck());
   // Temporal plans: a robot reserved for an action keeps the reservation while it may come
   // back; gone for good, the action cannot start. Separated pairs may now lack a second robot.
   drop_reservations(r);
-  check_separations(std::vector<int>(open_reps_));
+  check_separations(std::vector<int>(offers_.open_reps()));
 }
 
 // Back in service: where it stopped (recover) or at its `position` (join); the next round may

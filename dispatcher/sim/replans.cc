@@ -208,8 +208,7 @@ void Engine::install_plan(int u, std::optional<PlannedTask> given, const std::st
   for (int k = 0; k < count; ++k) {
     const int id = base + k;
     if (actions_[id].group_rep != id) continue;
-    std::string reason;
-    compute_offer(id, &reason);
+    const std::string reason = offers_.compute(id);
     if (!reason.empty()) {
       for (int member : actions_[id].group) impossible.emplace_back(member, reason);
       continue;
@@ -220,11 +219,9 @@ void Engine::install_plan(int u, std::optional<PlannedTask> given, const std::st
     const int r = role == played.end() ? -1 : role->second;
     if (r >= 0 && may_serve(r) && robots_[r].state != RobotState::kFailed &&
         actions_[id].suitability[r] > 0) {
-      for (int other = 0; other < static_cast<int>(robots_.size()); ++other) {
-        if (other != r) actions_[id].suitability[other] = 0;
-      }
+      offers_.restrict_to(id, r);
     }
-    open_reps_.push_back(id);
+    offers_.open(id);
   }
   if (!impossible.empty()) propagate_impossible(std::move(impossible));
   if (task.left == 0 && !task.done) complete_task(u);  // the goal holds already

@@ -77,7 +77,6 @@ struct RobotRun {
   SegmentKind segment_kind = SegmentKind::kWait;
   double segment_start = 0;
   int segment_action = -1;
-  std::vector<double> suitability;  // per capability id; 0 = lacks it
   int returns = 0;  // scenario `recover`/`join` events still to come: out of service for now only
 };
 
