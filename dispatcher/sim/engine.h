@@ -12,7 +12,9 @@
 // offers.cc: what is on offer, who can ever do it (the check at release), and the round's
 //            RoundProblem built from the fleet's state - a part with its own state (offers.h).
 // external.cc: the inputs of live mode (tasks, robots joining and leaving, reports).
-// faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join).
+// faults.cc: robots out of service and back (scenario `events`, and live mode's leave/join);
+//            the returns to come and the partly done work are a part with its own state
+//            (faults.h).
 // temporal_demands.cc: separated actions and reserved (present) robots of temporal plans - a
 //                     part with its own state (temporal_demands.h).
 // estimates.cc: expected finishes, robots' free times and the per-pair times of a round, for
@@ -34,6 +36,7 @@
 #include "dispatcher/model/scenario.h"
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/estimates.h"
+#include "dispatcher/sim/faults.h"
 #include "dispatcher/sim/offers.h"
 #include "dispatcher/sim/result.h"
 #include "dispatcher/sim/run_state.h"
@@ -170,7 +173,7 @@ class Engine {
   void drop_reservations(int robot);                     // it left for good
 
   // external.cc
-  // keep_partial: a robot fault - its partly done work waits for it (ActionState::partial_robot)
+  // keep_partial: a robot fault - its partly done work waits for it (Faults::keep)
   void give_back(int robot, std::vector<int> reps, const std::string& reason,
                  bool keep_partial = false);
   void reoffer(int old_rep);
@@ -202,6 +205,7 @@ class Engine {
   double wake_queued_ = -1;     // the latest kWake in the queue (no second one before it)
   int wakes_in_queue_ = 0;
   SimulationResult result_;
+  Faults faults_;  // returns to come, partly done work (faults.h)
   // Separations and reserved robots of temporal plans (temporal_demands.h).
   TemporalDemands temporal_{TemporalDemands::View{scenario_, actions_, robots_, tasks_,
                                                   [this](int r) { return may_serve(r); }}};

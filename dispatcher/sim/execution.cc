@@ -230,12 +230,12 @@ void Engine::close_segment(int r) {
   segment.start = robot.segment_start;
   segment.end = now_;
   if (robot.segment_action >= 0) {  // -1: out of service (kDown)
-    ActionState& state = actions_[robot.segment_action];
+    const ActionState& state = actions_[robot.segment_action];
     segment.task = scenario_.tasks[state.task].id;
     segment.action = state.action->name;
     segment.emergency = is_emergency(robot.segment_action);
     if (segment.kind == SegmentKind::kExecute) {
-      state.exec_segments.push_back(static_cast<int>(result_.segments.size()));
+      faults_.executed(robot.segment_action, static_cast<int>(result_.segments.size()));
     }
   }
   result_.segments.push_back(std::move(segment));

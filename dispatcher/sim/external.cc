@@ -70,6 +70,7 @@ int Engine::add_robot(Robot robot) {
     scenario_.robots[r] = std::move(robot);
     robots_[r] = RobotRun{};
     temporal_.forget_robot(r);
+    faults_.forget_robot(r);
   }
   robots_[r].position = scenario_.robots[r].start;
   robots_[r].state = RobotState::kIdle;
@@ -167,10 +168,9 @@ void Engine::give_back(int r, std::vector<int> reps, const std::string& reason, 
         robot.target = -1;
       }
       if (keep_partial && state.started) {
-        state.partial_robot = r;
-        state.partial_remaining = left;
-      } else if (state.partial_robot == r && !keep_partial) {
-        state.partial_robot = -1;
+        faults_.keep(member, r, left);
+      } else if (!keep_partial) {
+        faults_.drop(member, r);
       }
       state.status = ActionStatus::kOpen;
       state.robot = -1;

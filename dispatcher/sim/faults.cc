@@ -37,8 +37,64 @@ const char* default_reason(FleetEventKind kind) {
 
 }  // namespace
 
+void Faults::expect_return(int r) {
+  if (static_cast<int>(returns_.size()) <= r) returns_.resize(r + 1, 0);
+  ++returns_[r];
+}
+
+void Faults::returned(int r) {
+  if (r < static_cast<int>(returns_.size())) returns_[r] = std::max(0, returns_[r] - 1);
+}
+
+void Faults::forget_robot(int r) {
+  if (r < static_cast<int>(returns_.size())) returns_[r] = 0;
+}
+
+Faults::Partial& Faults::partial(int action) {
+  if (static_cast<int>(partials_.size()) <= action) partials_.resize(action + 1);
+  return partials_[action];
+}
+
+void Faults::keep(int action, int r, double remaining) {
+  Partial& kept = partial(action);
+  kept.robot = r;
+  kept.remaining = remaining;
+}
+
+void Faults::drop(int action, int r) {
+  if (action < static_cast<int>(partials_.size()) && partials_[action].robot == r) {
+    partials_[action].robot = -1;
+  }
+}
+
+void Faults::executed(int action, int segment) {
+  partial(action).segments.push_back(segment);
+}
+
+Faults::Attempt Faults::begin(int action, int r) {
+  Attempt attempt;
+  if (action >= static_cast<int>(partials_.size())) return attempt;
+  Partial& kept = partials_[action];
+  if (kept.robot == r) {
+    attempt.resumes = true;
+    attempt.remaining = kept.remaining;
+  } else {
+    attempt.lost = std::move(kept.segments);
+    kept.segments.clear();
+  }
+  kept.robot = -1;
+  return attempt;
+}
+
+std::vector<int> Faults::lost(int action) {
+  if (action >= static_cast<int>(partials_.size())) return {};
+  std::vector<int> bars = std::move(partials_[action].segments);
+  partials_[action].segments.clear();
+  return bars;
+}
+
 bool Engine::may_serve(int r) const {
-  return robots_[r].state != RobotState::kFailed || robots_[r].returns > 0;
+  return robots_[r].state != RobotState::kFailed || faults_.returning(r);
 }
 
 // Fleet events after the last work would only stretch the run (and its charts): the run stops
@@ -76,7 +132,7 @@ void Engine::schedule_fleet_events() {
     }
     seen[r] = 1;
     if (event.kind == FleetEventKind::kRecover || event.kind == FleetEventKind::kJoin) {
-      ++robots_[r].returns;
+      faults_.expect_return(r);
     }
     push(event.time, QueuedKind::kRobotEvent, i, 0);
   }
@@ -106,7 +162,7 @@ void Engine::apply_fleet_event(int index) {
       break;
     case FleetEventKind::kRecover:
     case FleetEventKind::kJoin:
-      robot.returns = std::max(0, robot.returns - 1);
+      faults_.returned(r);
       if (!out) return;
       emit(event.kind == FleetEventKind::kJoin ? EventKind::kRobotJoined
                                                : EventKind::kRobotRecovered,
@@ -158,14 +214,12 @@ void Engine::return_to_service(int r, bool at_start) {
 void Engine::begin_attempt(int r, int action) {
   ActionState& state = actions_[action];
   if (state.started) return;  // first start, or the end of a preemption
-  if (state.partial_robot == r) {
-    state.remaining = state.partial_remaining;
+  const Faults::Attempt attempt = faults_.begin(action, r);
+  if (attempt.resumes) {
+    state.remaining = attempt.remaining;
     state.started = true;  // start() reports kResumed
-  } else {
-    for (int k : state.exec_segments) result_.segments[k].kind = SegmentKind::kAborted;
-    state.exec_segments.clear();
   }
-  state.partial_robot = -1;
+  for (int k : attempt.lost) result_.segments[k].kind = SegmentKind::kAborted;
 }
 
 // An action that became impossible while a robot holds it (a predecessor, or a member of its

@@ -18,8 +18,7 @@ void Engine::finalize(bool stopped) {
     // Execution of an action given back (a fault) and not finished since: lost work.
     if (state.status == ActionStatus::kOpen || state.status == ActionStatus::kImpossible ||
         state.status == ActionStatus::kReplaced) {
-      for (int k : state.exec_segments) result_.segments[k].kind = SegmentKind::kAborted;
-      state.exec_segments.clear();
+      for (int k : faults_.lost(id)) result_.segments[k].kind = SegmentKind::kAborted;
     }
     if (state.status == ActionStatus::kDone || state.status == ActionStatus::kImpossible ||
         state.status == ActionStatus::kReplaced)

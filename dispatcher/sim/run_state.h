@@ -40,12 +40,7 @@ struct ActionState {
   double first_start = -1;
   double end = -1;
   std::string reason;
-  // Robot faults (faults.cc): the robot whose partly done work is kept - it resumes with
-  // `partial_remaining` if it starts the action again; anybody else starts afresh - and the
-  // execute segments (indices into result_.segments) of the attempt so far.
-  int partial_robot = -1;
-  double partial_remaining = 0;
-  std::vector<int> exec_segments;
+  // Partly done work kept after a robot fault is the engine's Faults part's (faults.h).
   // Tasks whose completion waits for this action (Task::after, TaskDependency::kTaskCompletion).
   std::vector<int> completion_waiters;
   bool fails = false;  // this execution fails at its end (Scenario::failure_probability)
@@ -77,7 +72,6 @@ struct RobotRun {
   SegmentKind segment_kind = SegmentKind::kWait;
   double segment_start = 0;
   int segment_action = -1;
-  int returns = 0;  // scenario `recover`/`join` events still to come: out of service for now only
 };
 
 struct TaskRun {
