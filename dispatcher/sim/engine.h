@@ -7,7 +7,15 @@
 // bridge drives the clock, and tasks and robots come and go. Allocation rounds, the agenda rules
 // and preemption are the same code in both (simulator.h lists the rules).
 //
-// engine.cc: the event loop, robot movement and execution, task bookkeeping.
+// The engine itself is the event loop and the robots' agendas and execution; it owns the run's
+// state (run_state.h). Its other parts own their state and read the run through a View; what
+// they find that the engine must act on they return (an assignment, an impossible action, a
+// robot to re-decide), and the engine acts.
+//
+// engine.cc: the event loop, releases and offers, task bookkeeping.
+// execution.cc: a robot's trips, the start, pause and end of its actions, the Gantt segments.
+// replans.cc: action failures, and planning a task again from the world.
+// outcomes.cc: the end of a run - every action's and task's fate, with the reason.
 // rounds.cc: applying a round's answer; what nobody can do, propagated.
 // offers.cc: what is on offer, who can ever do it (the check at release), and the round's
 //            RoundProblem built from the fleet's state - a part with its own state (offers.h).
@@ -118,9 +126,10 @@ class Engine {
   bool process_batch();  // the events at the queue's next time; false past the time limit
   void settle(bool trigger);
   void release(int task);
-  void offer(int task);
+  void offer(int task);  // its actions go on offer (at release, or after a planning latency)
+  // Each of `ids` that waits for an action that can no longer be done, with the reason.
   void add_impossible_waits(const std::vector<int>& ids,
-                            std::vector<std::pair<int, std::string>>& out) const;  // its actions go on offer (at release, or after a planning latency)
+                            std::vector<std::pair<int, std::string>>& out) const;
   // Plan at release: the task's graph from options_.task_source, indexed; false if not planned.
   bool take_from_source(int task, double* delay, std::string* detail);
   // Task::after: the task's actions wait for actions of earlier tasks (global ids linked).
