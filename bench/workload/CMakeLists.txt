@@ -7,6 +7,6 @@ add_library(fleetplan_workload
 target_include_directories(fleetplan_workload PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fleetplan_workload PUBLIC fleetplan_sim PRIVATE fleetplan_warnings)
 
-add_executable(bench_workload bench_workload.cc)
+add_executable(bench_workload bench_workload.cc tables.cc)
 target_link_libraries(bench_workload PRIVATE fleetplan_workload fleetplan_optimum fleetplan_report Boost::program_options
                       nlohmann_json::nlohmann_json Threads::Threads fleetplan_warnings)
