@@ -20,7 +20,7 @@ enum class RobotState {
   kWaiting,     // at the location, waiting for a predecessor of its action to finish
   kExecuting,   // executing an action
   kPaused,      // reserved: a robot whose own action is paused is executing another one
-  kFailed,      // out of service (robot faults, a later issue)
+  kFailed,      // out of service (a fault, or it left; sim/faults.cc)
 };
 
 // The paper's availability flag A.

@@ -7,6 +7,8 @@
 #include <regex>
 #include <tuple>
 
+#include "planner/lifted_task.h"
+
 namespace fleetplan::planner::check {
 
 namespace {
@@ -49,8 +51,7 @@ std::string declared_name(const fs::path& file, const std::string& keyword) {
   std::string head(4096, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  std::transform(head.begin(), head.end(), head.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  head = lower(head);
   std::smatch m;
   if (!std::regex_search(head, m, std::regex("\\(\\s*" + keyword + "\\s+([^\\s()]+)"))) return "";
   return m[1];

@@ -2,8 +2,8 @@
 //
 // It mirrors the text closely: names keep their original spelling, sections keep their order,
 // and temporal and numeric constructs (durative actions, numeric fluents, timed initial literals)
-// are represented in full even though LiftedTask cannot carry them yet; a later issue plans with
-// this AST directly.
+// are represented in full even though LiftedTask does not carry them: the temporal planner
+// builds its task from this AST directly (build_temporal_task, planner/temporal/temporal_task.h).
 //
 // Every node that an error message may point at derives from x3::position_tagged; its
 // `id_first` indexes SourceText::spans, so a Domain or Problem can report positions long after

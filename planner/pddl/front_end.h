@@ -6,7 +6,7 @@
 //   load_task                      the same from files, FileError when one cannot be read
 //
 // Everything downstream (normaliser, grounder, validator) starts from load_task or build_task;
-// the temporal planner (a later issue) will start from the AST.
+// the temporal planner starts from the AST (build_temporal_task, planner/temporal/temporal_task.h).
 #pragma once
 
 #include <string>

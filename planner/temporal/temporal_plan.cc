@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstdlib>
 
+#include "planner/lifted_task.h"
 #include "planner/pddl/front_end.h"
 
 namespace fleetplan::planner::temporal {
@@ -52,9 +53,7 @@ class LineParser {
       ++pos_;
     }
     if (begin == pos_) fail("expected a name");
-    std::string out(line_.substr(begin, pos_ - begin));
-    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return out;
+    return lower(line_.substr(begin, pos_ - begin));
   }
   [[noreturn]] void fail(const std::string& message) const {
     SourceLocation at = where_;

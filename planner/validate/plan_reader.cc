@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner/lifted_task.h"
+
 namespace fleetplan::planner {
 
 std::string PlanStep::to_string() const {
@@ -49,10 +51,10 @@ class Scanner {
     while (!at_end()) {
       const char c = peek();
       if (std::isspace(static_cast<unsigned char>(c)) || c == '(' || c == ')' || c == ';') break;
-      s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      s += c;
       advance();
     }
-    return s;
+    return lower(s);
   }
 
   SourceLocation location() const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/ground_task.h"
+#include "planner/lifted_task.h"
 
 namespace fleetplan::planner::testing {
 
@@ -20,8 +21,7 @@ inline std::vector<std::string> read_plan(const std::string& path) {
   while (std::getline(in, line)) {
     const auto open = line.find('(');
     if (open == std::string::npos || line.find(';') < open) continue;
-    std::string step = line.substr(open, line.rfind(')') - open + 1);
-    for (auto& c : step) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string step = planner::lower(line.substr(open, line.rfind(')') - open + 1));
     // Normalise white space to single blanks.
     std::istringstream words(step);
     std::string w, out;
