@@ -19,6 +19,7 @@ struct CliRun {
   std::string all() const { return out + err; }
 };
 
+// These tests run the executable and link none of its libraries, so not planner::read_text_file.
 inline std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream text;

@@ -31,8 +31,7 @@ std::string temp_path(const std::string& name) {
 }
 
 std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return planner::read_text_file(path);
 }
 
 void write(const std::string& path, const std::string& text) {

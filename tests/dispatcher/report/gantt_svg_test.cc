@@ -125,10 +125,8 @@ TEST(GanttSvg, EscapesNames) {
 TEST(GanttSvg, WritesAFile) {
   const std::string path = ::testing::TempDir() + "/gantt_test.svg";
   write_gantt_svg(path, sample_scenario(), {sample_run("auction")});
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str(), render_gantt_svg(sample_scenario(), {sample_run("auction")}));
+  EXPECT_EQ(planner::read_text_file(path),
+            render_gantt_svg(sample_scenario(), {sample_run("auction")}));
   EXPECT_THROW(write_gantt_svg("/nonexistent-dir/x.svg", sample_scenario(), {}),
                planner::FileError);
 }
