@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -20,6 +19,74 @@ struct Offer {
   double value;
 };
 
+// The idle objects ordered by (price, object): the two cheapest are read at every bid of an
+// unfilled person, and a price rises at every bid on an idle object. A binary heap that knows
+// where each object is: std::set did the same with a node allocation and two searches per rise,
+// and Boost.Heap's mutable heaps give their top only, not the second.
+class IdleHeap {
+ public:
+  // Objects first .. first + count - 1, all at price 0: in index order they are a heap.
+  IdleHeap(int first, int count) : first_(first), heap_(count), where_(count) {
+    for (int k = 0; k < count; ++k) {
+      heap_[k] = first + k;
+      where_[k] = k;
+    }
+  }
+
+  // The object's price changed (prices[object] holds the new one).
+  void changed(int object, const std::vector<double>& prices) {
+    const int at = where_[object - first_];
+    if (!sift_up(at, prices)) sift_down(at, prices);
+  }
+
+  // The cheapest, then the second cheapest (if there are two).
+  template <class Consider>
+  void cheapest_two(const std::vector<double>& prices, Consider consider) const {
+    const int size = static_cast<int>(heap_.size());
+    if (size == 0) return;
+    consider(heap_[0], prices[heap_[0]]);
+    if (size == 1) return;
+    const int second = size == 2 || less(heap_[1], heap_[2], prices) ? heap_[1] : heap_[2];
+    consider(second, prices[second]);
+  }
+
+ private:
+  static bool less(int a, int b, const std::vector<double>& prices) {
+    return prices[a] < prices[b] || (prices[a] == prices[b] && a < b);
+  }
+  void place(int at, int object) {
+    heap_[at] = object;
+    where_[object - first_] = at;
+  }
+  bool sift_up(int at, const std::vector<double>& prices) {
+    const int object = heap_[at];
+    const int start = at;
+    while (at > 0 && less(object, heap_[(at - 1) / 2], prices)) {
+      place(at, heap_[(at - 1) / 2]);
+      at = (at - 1) / 2;
+    }
+    place(at, object);
+    return at != start;
+  }
+  void sift_down(int at, const std::vector<double>& prices) {
+    const int object = heap_[at];
+    const int size = static_cast<int>(heap_.size());
+    while (true) {
+      int child = 2 * at + 1;
+      if (child >= size) break;
+      if (child + 1 < size && less(heap_[child + 1], heap_[child], prices)) ++child;
+      if (!less(heap_[child], object, prices)) break;
+      place(at, heap_[child]);
+      at = child;
+    }
+    place(at, object);
+  }
+
+  int first_;
+  std::vector<int> heap_;   // objects
+  std::vector<int> where_;  // per object - first_: its place in heap_
+};
+
 // The embedded square problem (see the header). Persons: robots 0..n-1, then the unfilled
 // person of action j at n + j. Objects: actions 0..m-1, then robot i's idle object at m + i.
 class ScaledAuction {
@@ -29,7 +96,8 @@ class ScaledAuction {
         m_(static_cast<int>(values.cols())),
         target_(epsilon),
         offers_(n_),
-        prices_(static_cast<std::size_t>(n_ + m_), 0.0) {
+        prices_(static_cast<std::size_t>(n_ + m_), 0.0),
+        idle_(m_, n_) {
     double largest = 0;
     for (int i = 0; i < n_; ++i) {
       for (int j = 0; j < m_; ++j) {
@@ -44,7 +112,6 @@ class ScaledAuction {
       });
     }
     largest_ = largest;
-    for (int i = 0; i < n_; ++i) idle_.emplace(0.0, m_ + i);
   }
 
   AuctionRoundResult solve() {
@@ -70,11 +137,8 @@ class ScaledAuction {
 
  private:
   void set_price(int object, double price) {
-    if (object >= m_) {
-      idle_.erase({prices_[object], object});
-      idle_.emplace(price, object);
-    }
     prices_[object] = price;
+    if (object >= m_) idle_.changed(object, prices_);
   }
 
   // One phase: everybody free, prices as left; Gauss-Seidel bidding until all are assigned.
@@ -107,8 +171,7 @@ class ScaledAuction {
       } else {
         const int action = person - n_;
         consider(action, -prices_[action]);  // the action stays unfilled
-        auto it = idle_.begin();
-        for (int k = 0; k < 2 && it != idle_.end(); ++k, ++it) consider(it->second, -it->first);
+        idle_.cheapest_two(prices_, [&](int object, double price) { consider(object, -price); });
       }
       if (second == kNone) second = best;  // a single option: the smallest raise
       set_price(best_object, prices_[best_object] + (best - second) + epsilon);
@@ -129,9 +192,9 @@ class ScaledAuction {
   double largest_ = 0;
   std::vector<std::vector<Offer>> offers_;
   std::vector<double> prices_;
-  std::set<std::pair<double, int>> idle_;  // idle objects by price
-  std::vector<int> owner_;                 // per object: its person, or -1
-  std::vector<int> object_of_;             // per person: its object, or -1
+  IdleHeap idle_;               // idle objects by price
+  std::vector<int> owner_;      // per object: its person, or -1
+  std::vector<int> object_of_;  // per person: its object, or -1
 };
 
 }  // namespace
