@@ -87,11 +87,25 @@ std::size_t LiveDispatcher::event_count() const {
   return engine_->events().size();
 }
 
-bool LiveDispatcher::has_task(const std::string& id) const {
-  for (const Task& known : scenario().tasks) {
-    if (known.id == id) return true;
+void LiveDispatcher::index_names() const {
+  const Scenario& s = scenario();
+  for (; tasks_indexed_ < s.tasks.size(); ++tasks_indexed_) {
+    task_of_id_.emplace(s.tasks[tasks_indexed_].id, static_cast<int>(tasks_indexed_));
   }
-  return false;
+  // A robot that joins again under its name keeps its index.
+  for (; robots_indexed_ < s.robots.size(); ++robots_indexed_) {
+    robot_of_name_.emplace(s.robots[robots_indexed_].name, static_cast<int>(robots_indexed_));
+  }
+}
+
+int LiveDispatcher::task_index(const std::string& id) const {
+  index_names();
+  const auto it = task_of_id_.find(id);
+  return it == task_of_id_.end() ? -1 : it->second;
+}
+
+bool LiveDispatcher::has_task(const std::string& id) const {
+  return task_index(id) >= 0;
 }
 
 const Action& LiveDispatcher::action(int task, int index) const {
@@ -114,15 +128,13 @@ void LiveDispatcher::robot_joined(Robot robot) {
 }
 
 int LiveDispatcher::robot_index(const std::string& name) const {
-  const auto& robots = scenario().robots;
-  for (int r = 0; r < static_cast<int>(robots.size()); ++r) {
-    if (robots[r].name != name) continue;
-    if (engine_->robot_state(r) == RobotState::kFailed) {
-      throw LiveError("robot", "robot " + name + " has left the fleet");
-    }
-    return r;
+  index_names();
+  const auto it = robot_of_name_.find(name);
+  if (it == robot_of_name_.end()) throw LiveError("robot", "unknown robot '" + name + "'");
+  if (engine_->robot_state(it->second) == RobotState::kFailed) {
+    throw LiveError("robot", "robot " + name + " has left the fleet");
   }
-  throw LiveError("robot", "unknown robot '" + name + "'");
+  return it->second;
 }
 
 void LiveDispatcher::check_current(int r, const std::string& task,
@@ -240,8 +252,7 @@ std::vector<Command> LiveDispatcher::take_commands() {
         c.kind == CommandKind::kTaskFailed) {
       c.reason = event.detail;
     }
-    for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) {
-      if (s.tasks[t].id != event.task) continue;
+    if (const int t = task_index(event.task); t >= 0) {
       c.emergency = s.tasks[t].is_emergency();
       for (int a = 0; a < engine_->action_count(t); ++a) {
         const Action& action = this->action(t, a);
@@ -258,6 +269,7 @@ std::vector<Command> LiveDispatcher::take_commands() {
 }
 
 SimulationResult LiveDispatcher::finish() {
+  if (finished_) throw LiveError("", "the session has ended");
   finished_ = true;
   return engine_->finish_run();
 }

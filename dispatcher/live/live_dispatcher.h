@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "dispatcher/model/scenario.h"
@@ -128,11 +129,17 @@ class LiveDispatcher {
 
  private:
   int robot_index(const std::string& name) const;
+  int task_index(const std::string& id) const;  // -1 if unknown
+  // The names of the robots and tasks the scenario has gained since the last look, indexed
+  // (a session of 100,000 tasks looks one up at every command).
+  void index_names() const;
   void check_current(int robot, const std::string& task, const std::string& action) const;
 
   std::unique_ptr<sim_detail::Engine> engine_;
   std::size_t next_event_ = 0;
   bool finished_ = false;
+  mutable std::unordered_map<std::string, int> robot_of_name_, task_of_id_;  // the first of a name
+  mutable std::size_t robots_indexed_ = 0, tasks_indexed_ = 0;
 };
 
 }  // namespace fleetplan::dispatcher

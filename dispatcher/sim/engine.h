@@ -114,7 +114,7 @@ class Engine {
     return task < static_cast<int>(tasks_.size()) ? static_cast<int>(tasks_[task].actions.size())
                                                   : 0;
   }
-  SimulationResult finish_run();  // outcomes and metrics so far
+  SimulationResult finish_run();  // outcomes and metrics so far; once, the last call
   // The steps done and in flight (what a task source and a replanner see).
   RunProgress progress() const;
 
@@ -214,6 +214,7 @@ class Engine {
   double wake_queued_ = -1;     // the latest kWake in the queue (no second one before it)
   int wakes_in_queue_ = 0;
   SimulationResult result_;
+  bool finished_ = false;  // finish_run() moved result_ out
   Faults faults_;  // returns to come, partly done work (faults.h)
   // Separations and reserved robots of temporal plans (temporal_demands.h).
   TemporalDemands temporal_{TemporalDemands::View{scenario_, actions_, robots_, tasks_,

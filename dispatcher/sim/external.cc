@@ -208,9 +208,13 @@ void Engine::reoffer(int old_rep) {
   offers_.open_once(rep);
 }
 
+// The result moves out (a long session's events and bars are most of its memory: a copy would
+// double it at the end); the engine takes no input after it.
 SimulationResult Engine::finish_run() {
+  if (finished_) throw std::logic_error("the run was finished before");
+  finished_ = true;
   finalize(false);
-  return result_;
+  return std::move(result_);
 }
 
 }  // namespace fleetplan::dispatcher::sim_detail

@@ -62,6 +62,9 @@ class Offers {
   // Every group on offer checked again (a robot went out of service): the members of those
   // nobody can do any more, with the reason.
   Impossible recheck();
+  // The group is off offer (assigned, or impossible): its suitability is freed - a vector per
+  // robot, 8 KB an action in a fleet of 1000, that `= {}` would keep.
+  void taken(int rep) { std::vector<double>().swap(view_.actions[rep].suitability); }
   // A group of a plan made again, offered to the robot that played its role only.
   void restrict_to(int rep, int robot);
 

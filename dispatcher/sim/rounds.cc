@@ -37,6 +37,7 @@ void Engine::propagate_impossible(std::vector<std::pair<int, std::string>> work)
     if (state.status == ActionStatus::kHeld && !drop_held(id, reason)) continue;
     state.status = ActionStatus::kImpossible;
     state.reason = reason;
+    offers_.taken(id);
     emit(EventKind::kActionUnassignable, -1, id, reason);
     release_reservations(id);
     for (int waiter : state.completion_waiters) {
@@ -103,7 +104,7 @@ int Engine::allocation_round() {
 void Engine::assign(int r, int rep) {
   RobotRun& robot = robots_[r];
   const std::vector<int>& group = actions_[rep].group;
-  actions_[rep].suitability = {};  // only needed while on offer
+  offers_.taken(rep);
   for (int member : group) {
     actions_[member].status = ActionStatus::kHeld;
     actions_[member].robot = r;
