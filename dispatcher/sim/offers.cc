@@ -223,6 +223,8 @@ void Offers::fill_values(RoundProblem& problem, const std::vector<char>& waiting
     const int id = problem.actions[j].id;
     const bool is_ready = view_.ready(id);
     const std::vector<double>& capable = view_.actions[id].suitability;  // 0: never this robot
+    // Only a temporal plan's actions can be separated (asked once per action, not per pair).
+    const bool separable = view_.temporal.temporal(view_.actions[id].task);
     for (int i = 0; i < n; ++i) {
       // A waiting robot may serve another action and come back (docs/method.md) - one it can start
       // on arrival. Taking one that must wait too would only park it elsewhere, holding work
@@ -232,7 +234,7 @@ void Offers::fill_values(RoundProblem& problem, const std::vector<char>& waiting
       const double c = capable[r];
       if (c <= 0) continue;
       // Separated actions never on one robot at once: c = 0 for every policy (temporal plans).
-      if (view_.temporal.separation_blocks(r, id)) continue;
+      if (separable && view_.temporal.separation_blocks(r, id)) continue;
       problem.suitability(i, j) = c;
       if (distances) problem.distance(i, j) = bid_distance(origins[i], id);
     }
