@@ -70,12 +70,12 @@ int run_serve(const CommandArgs& cmd) {
     dispatcher::DurableSession session(std::move(fleet), live_options,
                                        vm["state"].as<std::string>(), fleet_text);
     write(session.resume_lines());
-    while (!session.ended() && input.next(lines)) write(session.handle_lines(lines));
+    while (!session.ended() && input.next(lines)) session.handle_lines(lines, write);
     if (!vm.count("no-summary")) write({session.summary()});
     return 0;
   }
   dispatcher::LiveSession session(std::move(fleet), live_options);
-  while (!session.ended() && input.next(lines)) write(session.handle_lines(lines));
+  while (!session.ended() && input.next(lines)) session.handle_lines(lines, write);
   if (!vm.count("no-summary")) write({session.summary()});
   return 0;
 }

@@ -39,13 +39,22 @@ DurableSession::DurableSession(Fleet fleet, LiveOptions options, const std::stri
   }
 }
 
-std::vector<std::string> DurableSession::handle_lines(const std::vector<std::string>& lines) {
+void DurableSession::handle_lines(const std::vector<std::string>& lines,
+                                  const LiveSession::ReplySink& sink) {
   if (lines.size() > kMaxBatch) {
     throw std::invalid_argument(
         fmt::format("a batch of {} lines (at most {})", lines.size(), kMaxBatch));
   }
   journal_.append(lines);  // write-ahead: durable before anything they cause is written
-  return session_->handle_lines(lines);
+  session_->handle_lines(lines, sink);
+}
+
+std::vector<std::string> DurableSession::handle_lines(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  handle_lines(lines, [&](const std::vector<std::string>& replies) {
+    out.insert(out.end(), replies.begin(), replies.end());
+  });
+  return out;
 }
 
 }  // namespace fleetplan::dispatcher

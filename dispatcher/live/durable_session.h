@@ -34,6 +34,9 @@ class DurableSession {
   // Journals the lines (durable together, at most kMaxBatch of them), then answers them in
   // order: their replies, one after another.
   std::vector<std::string> handle_lines(const std::vector<std::string>& lines);
+  // The same, each line's replies to `sink` as soon as it is answered (after the journal write:
+  // every line of the batch is durable before any reply goes out).
+  void handle_lines(const std::vector<std::string>& lines, const LiveSession::ReplySink& sink);
   std::vector<std::string> handle_line(std::string_view line) {
     return handle_lines({std::string(line)});
   }

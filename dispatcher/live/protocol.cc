@@ -422,14 +422,19 @@ std::string LiveSession::world_reply() const {
   return dump_line(j);
 }
 
-std::vector<std::string> LiveSession::handle_lines(const std::vector<std::string>& lines) {
-  std::vector<std::string> out;
+void LiveSession::handle_lines(const std::vector<std::string>& lines, const ReplySink& sink) {
   for (const std::string& line : lines) {
     if (ended_) break;
-    std::vector<std::string> replies = handle_line(line);
-    out.insert(out.end(), std::make_move_iterator(replies.begin()),
-               std::make_move_iterator(replies.end()));
+    const std::vector<std::string> replies = handle_line(line);
+    if (!replies.empty()) sink(replies);
   }
+}
+
+std::vector<std::string> LiveSession::handle_lines(const std::vector<std::string>& lines) {
+  std::vector<std::string> out;
+  handle_lines(lines, [&](const std::vector<std::string>& replies) {
+    out.insert(out.end(), replies.begin(), replies.end());
+  });
   return out;
 }
 

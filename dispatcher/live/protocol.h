@@ -52,6 +52,10 @@ class LiveSession {
   // A batch of lines (line_batches.h) in order: their replies, one after another. Lines after
   // an `end` are not read.
   std::vector<std::string> handle_lines(const std::vector<std::string>& lines);
+  // The same, each line's replies handed to `sink` as soon as that line is answered (serve
+  // writes them then: the first line of a batch is not kept waiting for the last).
+  using ReplySink = std::function<void(const std::vector<std::string>& replies)>;
+  void handle_lines(const std::vector<std::string>& lines, const ReplySink& sink);
   bool ended() const { return ended_; }  // after an `end` event
   std::uint64_t last_seq() const { return last_seq_; }
   std::uint64_t lines_written() const { return written_; }
