@@ -45,7 +45,7 @@ void solve(const TaskPlanRequest& request, const DecomposeMapping& mapping, Plan
   const planner::pddl::FrontEndOptions fe_options;
   std::vector<planner::Diagnostic> warnings;
   const std::string problem_text = request.problem_text.empty()
-                                       ? planner::pddl::read_file(request.problem_file)
+                                       ? planner::read_text_file(request.problem_file)
                                        : request.problem_text;
   const std::string problem_name = request.problem_file.empty()
                                        ? "task " + request.task_id + " (problem)"
@@ -54,7 +54,7 @@ void solve(const TaskPlanRequest& request, const DecomposeMapping& mapping, Plan
   std::shared_ptr<const planner::pddl::ast::Domain> domain = request.domain;
   if (!domain) {
     domain = std::make_shared<const planner::pddl::ast::Domain>(planner::pddl::parse_domain(
-        request.domain_text.empty() ? planner::pddl::read_file(request.domain_file)
+        request.domain_text.empty() ? planner::read_text_file(request.domain_file)
                                     : request.domain_text,
         request.domain_file));
   }

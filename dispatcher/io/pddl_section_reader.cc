@@ -267,7 +267,7 @@ void read_pddl_section(const YamlField& field, const std::string& scenario_file,
   out.domain_file = resolve(scenario_file, domain.text());
   std::string text;
   try {
-    text = planner::pddl::read_file(out.domain_file);
+    text = planner::read_text_file(out.domain_file);
   } catch (const planner::FileError& e) {
     domain.fail("cannot read domain '" + out.domain_file + "': " + e.message());
   }
@@ -327,7 +327,7 @@ TaskPlanRequest read_pddl_task(const Task& task, const PddlTaskFields& fields,
     }
     if (planning.placeholders.problems) {
       // The problem's own objects win; the planner reports a malformed problem at its position.
-      const std::string text = planner::pddl::read_file(request.problem_file);
+      const std::string text = planner::read_text_file(request.problem_file);
       request.problem_text = add_to_problem(
           text,
           placeholder_text(planning.placeholders, planning.domain_types, declared_objects(text)));

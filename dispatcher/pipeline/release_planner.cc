@@ -43,7 +43,7 @@ ReleasePlanner::ReleasePlanner(const Scenario& scenario, std::vector<TaskPlanReq
     domain_ = options.world.domain;
     if (!domain_) {
       domain_ = std::make_shared<const planner::pddl::ast::Domain>(planner::pddl::parse_domain(
-          planner::pddl::read_file(options.world.domain_file), options.world.domain_file));
+          planner::read_text_file(options.world.domain_file), options.world.domain_file));
     }
     // A temporal domain has no world yet (docs/world.md): its goals plan from the initial one.
     classical_ = !planner::pddl::is_temporal(*domain_);
@@ -372,7 +372,7 @@ std::vector<WorldTask> ReleasePlanner::world_tasks(const Scenario& base) {
     // A problem file: its own objects and :init, its own world (docs/world.md).
     try {
       const std::string problem = request.problem_text.empty()
-                                      ? planner::pddl::read_file(request.problem_file)
+                                      ? planner::read_text_file(request.problem_file)
                                       : request.problem_text;
       own_worlds_.push_back(std::make_unique<World>(domain_, problem, request.problem_file));
     } catch (const planner::InputError&) {

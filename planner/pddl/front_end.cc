@@ -11,8 +11,6 @@
 
 namespace fleetplan::planner::pddl {
 
-std::string read_file(const std::string& path) { return read_text_file(path); }
-
 LiftedTask build_task(const ast::Domain& domain, const ast::Problem& problem,
                       const FrontEndOptions& options, std::vector<Diagnostic>* warnings) {
   LiftedTask task;
@@ -38,8 +36,8 @@ LiftedTask build_task(std::string_view domain_text, const std::string& domain_na
 
 LiftedTask load_task(const std::string& domain_file, const std::string& problem_file,
                      const FrontEndOptions& options, std::vector<Diagnostic>* warnings) {
-  const std::string domain_text = read_file(domain_file);
-  const std::string problem_text = read_file(problem_file);
+  const std::string domain_text = read_text_file(domain_file);
+  const std::string problem_text = read_text_file(problem_file);
   return build_task(domain_text, domain_file, problem_text, problem_file, options, warnings);
 }
 

@@ -39,12 +39,9 @@ LiftedTask build_task(std::string_view domain_text, const std::string& domain_na
 LiftedTask build_task(const ast::Domain& domain, const ast::Problem& problem,
                       const FrontEndOptions& options, std::vector<Diagnostic>* warnings);
 
-// Lower layers, for tests and later issues (the temporal planner will consume the AST).
-// Both throw SyntaxError.
+// The parser alone (tests, and the temporal planner, which builds its task from the AST). Both
+// throw SyntaxError. Files are read with planner::read_text_file (errors.h).
 ast::Domain parse_domain(std::string_view text, const std::string& file_name);
 ast::Problem parse_problem(std::string_view text, const std::string& file_name);
-
-// The whole file as text; FileError if it is missing, a directory or unreadable.
-std::string read_file(const std::string& path);
 
 }  // namespace fleetplan::planner::pddl

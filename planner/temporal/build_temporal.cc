@@ -356,8 +356,8 @@ LiftedTemporalTask build_temporal_task(const ast::Domain& domain, const ast::Pro
 LiftedTemporalTask load_temporal_task(const std::string& domain_file,
                                       const std::string& problem_file,
                                       std::vector<Diagnostic>* warnings) {
-  const ast::Domain domain = pddl::parse_domain(pddl::read_file(domain_file), domain_file);
-  const ast::Problem problem = pddl::parse_problem(pddl::read_file(problem_file), problem_file);
+  const ast::Domain domain = pddl::parse_domain(read_text_file(domain_file), domain_file);
+  const ast::Problem problem = pddl::parse_problem(read_text_file(problem_file), problem_file);
   return build_temporal_task(domain, problem, warnings);
 }
 

@@ -23,7 +23,7 @@ SourceLocation at(const std::string& file, const YAML::Mark& mark) {
 }  // namespace
 
 StepDurations read_step_durations(const std::string& path, const LiftedTask& task) {
-  const std::string text = pddl::read_file(path);
+  const std::string text = read_text_file(path);
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -21,7 +21,7 @@ LiftedTemporalTask load_checked(const std::string& domain_file, const std::strin
 }  // namespace
 
 bool is_temporal_domain(const std::string& domain_file) {
-  return !pddl::parse_domain(pddl::read_file(domain_file), domain_file).durative_actions.empty();
+  return !pddl::parse_domain(read_text_file(domain_file), domain_file).durative_actions.empty();
 }
 
 TemporalFileResult plan_temporal_files(const std::string& domain_file,

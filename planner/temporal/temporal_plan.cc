@@ -119,7 +119,7 @@ TemporalPlan read_temporal_plan(std::string_view text, const std::string& file_n
 }
 
 TemporalPlan read_temporal_plan_file(const std::string& path) {
-  return read_temporal_plan(pddl::read_file(path), path);
+  return read_temporal_plan(read_text_file(path), path);
 }
 
 std::string format_temporal_plan(const TemporalPlan& plan) {

@@ -47,7 +47,7 @@ const std::vector<BundledDomain>& bundled_domains() {
     std::vector<BundledDomain> result;
     for (const fs::path& file : sorted_files(source_dir() / "domains", ".pddl")) {
       try {
-        result.push_back({file.string(), planner::pddl::parse_domain(planner::pddl::read_file(file),
+        result.push_back({file.string(), planner::pddl::parse_domain(planner::read_text_file(file),
                                                                      file.string())});
       } catch (const planner::InputError& e) {
         std::fprintf(stderr, "fuzz: skipping %s: %s\n", file.c_str(), e.what());

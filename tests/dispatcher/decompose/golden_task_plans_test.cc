@@ -151,11 +151,11 @@ TEST_P(GoldenPlanTest, PlanValidatesAndGraphIsTheExpectedOne) {
 
   // The plan validates on the lifted task, read back as a plan file would be.
   const std::string problem_text = request->problem_text.empty()
-                                       ? planner::pddl::read_file(request->problem_file)
+                                       ? planner::read_text_file(request->problem_file)
                                        : request->problem_text;
   const planner::LiftedTask lifted =
-      planner::pddl::build_task(planner::pddl::read_file(request->domain_file),
-                                request->domain_file, problem_text, "problem", {}, nullptr);
+      planner::pddl::build_task(planner::read_text_file(request->domain_file), request->domain_file,
+                                problem_text, "problem", {}, nullptr);
   std::string plan_text;
   for (const auto& step : planned.plan) plan_text += step + "\n";
   const planner::ValidationReport report =

@@ -103,7 +103,7 @@ TEST(TemporalPlanInstance, GraphCarriesThePlansDurationsAndOrderings) {
 TEST(TemporalPlanInstance, TheDomainParsedOnceIsNotReadAgain) {
   TaskPlanRequest r = request("deliver.pddl");
   r.domain = std::make_shared<const planner::pddl::ast::Domain>(
-      planner::pddl::parse_domain(planner::pddl::read_file(kIrosDomain), kIrosDomain));
+      planner::pddl::parse_domain(planner::read_text_file(kIrosDomain), kIrosDomain));
   r.domain_file = "/nonexistent/domain.pddl";  // names it in messages only
   const PlannedTask planned = plan_task(r, iros_mapping());
   ASSERT_TRUE(planned.ok) << planned.error;

@@ -23,7 +23,7 @@ const std::string kDomainFile = kSource + "/domains/hospital/domain.pddl";
 const std::string kHospital = kSource + "/problems/e2e/hospital-world.yaml";
 
 World hospital_world() {
-  return World(planner::pddl::read_file(kDomainFile), kDomainFile,
+  return World(planner::read_text_file(kDomainFile), kDomainFile,
                "pharmacy ward-a ward-b parked - location tray gauze - item mobile_1 - mobile "
                "arm_1 - arm",
                "(item-at tray pharmacy) (item-at gauze pharmacy) (robot-at mobile_1 parked)",

@@ -66,7 +66,7 @@ TEST(PddlBenchmarks, EveryTemporalFileParses) {
   int domains = 0, problems = 0;
   for (const fs::path& file : temporal_files()) {
     SCOPED_TRACE(file.string());
-    const std::string text = read_file(file);
+    const std::string text = read_text_file(file);
     const std::string name = file.filename().string();
     if (name == "test_plan.pddl") {  // OPTIC's output, not PDDL
       EXPECT_THROW(parse_domain(text, file), SyntaxError);
@@ -176,7 +176,7 @@ TEST(PddlFrontEndFiles, MissingFile) {
 TEST(PddlFrontEndFiles, DirectoryIsNotAFile) {
   const std::string dir = FLEETPLAN_SOURCE_DIR;
   try {
-    read_file(dir);
+    read_text_file(dir);
     FAIL() << "no error";
   } catch (const FileError& e) {
     EXPECT_EQ(e.message(), "is a directory");
