@@ -14,7 +14,7 @@
 namespace fleetplan::dispatcher::bench::optimum_detail {
 namespace {
 
-constexpr double kReachSlack = 1e-9;  // as the simulator's reach check (sim/rounds.cc)
+constexpr double kReachSlack = 1e-9;  // as the simulator's reach check (sim/offers.cc)
 
 // Places are merged when the simulator cannot tell them apart: the same waypoint on a road map,
 // the same point on the plane.

@@ -10,7 +10,7 @@ namespace fleetplan::dispatcher::bench {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kReachSlack = 1e-9;  // as the simulator's reach check (sim/rounds.cc)
+constexpr double kReachSlack = 1e-9;  // as the simulator's reach check (sim/offers.cc)
 
 // reachable[a][b]: b can start only after a has ended (a path of ordering edges a -> ... -> b).
 std::vector<std::vector<char>> reachability(const ActionGraph& graph,

@@ -131,7 +131,7 @@ SimulationResult Engine::run() {
   while (true) {
     if (queue_.empty()) {
       // Quiet fleet, free actions left: one more round, in which nothing may be put off (the
-      // queue is empty: no event would follow, rounds.cc); the run ends if nobody takes any.
+      // queue is empty: no event would follow, allocation_round); the run ends if nobody takes any.
       if (!offers_.any_open() || allocation_round() == 0) break;
       settle(false);
     } else if (queue_.top().kind == QueuedKind::kRobotEvent && !work_left()) {

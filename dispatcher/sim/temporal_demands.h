@@ -4,7 +4,7 @@
 // (Action::present). It reads the run's state (run_state.h) through a View; what it finds that
 // the engine must act on (actions that became impossible, robots to re-decide) it returns.
 //
-// Separation is enforced where a round's problem is built (rounds.cc): a robot blocked from a
+// Separation is enforced where a round's problem is built (offers.cc): a robot blocked from a
 // group gets c_ij = 0 for it, so every policy - auction, greedy, optimal-round and any other -
 // keeps it without knowing. A robot that holds X, or is bound to it by a binding group, cannot
 // take Y while X is unfinished, and the reverse; nor may it take X when it is the only robot left

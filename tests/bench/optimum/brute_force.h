@@ -16,7 +16,7 @@
 
 namespace fleetplan::dispatcher::bench::testing {
 
-// What the simulator's rules allow a robot to do (sim/rounds.cc, can_ever_do), restated.
+// What the simulator's rules allow a robot to do (sim/offers.cc, can_ever_do), restated.
 inline bool may_do(const Scenario& scenario, const Robot& r, const Action& a) {
   if (r.suitability(a.capability) <= 0) return false;
   if (r.is_fixed()) return euclidean(r.start.point, a.location.point) <= r.reach + 1e-9;
