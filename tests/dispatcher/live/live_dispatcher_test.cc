@@ -131,6 +131,8 @@ TEST(LiveDispatcherTest, AuctionGivesTheEmergencyToTheWaitingTurtleBot) {
   const SimulationResult result = live.finish();
   EXPECT_EQ(result.metrics.tasks_done, 2);
   EXPECT_NEAR(result.metrics.total_wait, 0.289, 1e-3);  // TurtleBot #1; UR5 #1 never waits
+  // The result moved out at the end: a second finish is refused, not a second (empty) report.
+  EXPECT_THROW(live.finish(), LiveError);
 }
 
 TEST(LiveDispatcherTest, GreedySendsTheIdleTurtleBotBecauseTheWaitingOneIsLocked) {

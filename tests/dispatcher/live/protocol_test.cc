@@ -132,6 +132,20 @@ TEST_F(ProtocolTest, ABatchIsAnsweredInOrderUpToItsEnd) {
   EXPECT_TRUE(session.ended());
 }
 
+// serve writes each line's replies as soon as the line is answered: the sink hears of every line
+// that has replies, in order, before the next line is read.
+TEST_F(ProtocolTest, EachLinesRepliesGoToTheSinkBeforeTheNextLineIsRead) {
+  std::vector<std::vector<std::string>> calls;
+  session.handle_lines({R"({"event":"tick","time":"soon"})", "# a comment: no reply",
+                        R"({"event":"tick","time":"later"})"},
+                       [&](const std::vector<std::string>& replies) { calls.push_back(replies); });
+  ASSERT_EQ(calls.size(), 2u);
+  ASSERT_EQ(calls[0].size(), 1u);
+  EXPECT_NE(calls[0][0].find("'soon'"), std::string::npos) << calls[0][0];
+  ASSERT_EQ(calls[1].size(), 1u);
+  EXPECT_NE(calls[1][0].find("'later'"), std::string::npos) << calls[1][0];
+}
+
 // No line ends the session (docs/live.md, "Limits"): numbers out of range or beyond 1e12, lines
 // nested too deep or too long, invalid UTF-8 - each gets one error reply and changes nothing.
 TEST_F(ProtocolTest, LinesPastTheLimitsGetAnErrorAndTheSessionGoesOn) {

@@ -85,6 +85,9 @@ TEST_F(OffersTest, WhoCanEverDoAGroupAndWhyNobodyCan) {
   EXPECT_EQ(actions_[pick].suitability, (std::vector<double>{0.0, 1.0}));
   EXPECT_EQ(offers.compute(far_pick), "out of reach of every capable fixed robot");
   EXPECT_EQ(offers.compute(weld), "no robot has capability weld");
+  // Off the offer, its per-robot vector is freed, not only emptied (8 KB with 1000 robots).
+  offers.taken(drive);
+  EXPECT_EQ(actions_[drive].suitability.capacity(), 0u);
   // The arm goes out of service for good: nobody in service can pick, and the reason says who.
   robots_[1].state = RobotState::kFailed;
   EXPECT_EQ(offers.compute(pick), "no robot in service has capability pick (out of service: arm)");
