@@ -2,6 +2,8 @@
 // seed and policy, a family's runs, and the metrics of the win rates.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>

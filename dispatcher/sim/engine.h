@@ -32,12 +32,10 @@
 
 #include <cstdint>
 #include <deque>
-#include <map>
-#include <memory>
+#include <optional>
 #include <queue>
 #include <random>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 

@@ -63,14 +63,13 @@ std::string Offers::compute(int id) {
   const std::vector<Robot>& robots = view_.scenario.robots;
   ActionState& rep = view_.actions[id];
   rep.suitability.assign(fleet, 0.0);
-  // Out of service with a recover or join to come still counts (faults.cc).
-  auto in_service = [&](int r) { return view_.may_serve(r); };
+  // Out of service with a recover or join to come still counts (view_.may_serve, faults.cc).
   for (int cap : rep.capability_ids) {
     bool anybody = false;
     std::string gone;  // capable robots out of service for good
     for (int r = 0; r < fleet; ++r) {
       if (robot_capabilities_[r][cap] <= 0) continue;
-      if (in_service(r))
+      if (view_.may_serve(r))
         anybody = true;
       else
         gone += (gone.empty() ? "" : ", ") + robots[r].name;
@@ -91,7 +90,7 @@ std::string Offers::compute(int id) {
     const bool has_all = std::all_of(rep.capability_ids.begin(), rep.capability_ids.end(),
                                      [&](int cap) { return robot_capabilities_[r][cap] > 0; });
     if (!has_all) continue;
-    if (!in_service(r)) {
+    if (!view_.may_serve(r)) {
       gone += (gone.empty() ? "" : ", ") + robots[r].name;
       continue;
     }
