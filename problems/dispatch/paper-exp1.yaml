@@ -12,7 +12,7 @@
 #   - durations: docking at the conveyor 0.25 min, the pick-and-place 1 min, carrying the can to
 #     its destination and unloading 1.5 min, the service at the point 0.5 min;
 #   - the carry action is located at the conveyor: that is where the TurtleBot waits while the
-#     UR5 picks (METHOD.md: the mobile robot waits at the move's location), and its duration
+#     UR5 picks (docs/method.md: the mobile robot waits at the move's location), and its duration
 #     covers the drive to the destination; `approach` and `carry` share binding group `carrier`
 #     so one TurtleBot does both;
 #   - task 2 is released at minute 1.0, while UR5 #1 is picking (TurtleBot #1 docks at about
