@@ -31,26 +31,30 @@ namespace {
 
 struct LoadRun {
   double seconds = 0, events_per_second = 0, p50_ms = 0, p99_ms = 0;
-  long rss_first_kb = 0, rss_max_kb = 0, rss_last_kb = 0;
+  // Resident memory once a tenth of the events are in, the most after that, and the growth
+  // between the two (compaction keeps it flat: docs/live.md, "Compaction").
+  long rss_tenth_kb = 0, rss_max_kb = 0;
+  double rss_growth = 0;
   bool complete = false;
 };
 
 LoadRun replay(const std::string& binary, const GeneratedSession& session, const std::string& dir,
-               bool state, double rate) {
+               bool state, double rate, std::size_t compact_after) {
   using Clock = ServerProcess::Clock;
   std::filesystem::create_directories(dir);
   const std::string fleet = dir + "/fleet.yaml", journal = dir + "/load.journal";
   std::ofstream(fleet) << session.fleet;
   std::filesystem::remove(journal);
-  std::vector<std::string> args{"serve"};
+  std::vector<std::string> args{"serve", "--compact-after", std::to_string(compact_after)};
   if (state) args.insert(args.end(), {"--state", journal});
   args.push_back(fleet);
   ServerProcess server(binary, args);
   std::atomic<bool> done{false};
-  std::vector<long> rss;
+  std::atomic<std::size_t> written{0};
+  std::vector<std::pair<std::size_t, long>> rss;  // (lines written by then, VmRSS)
   std::thread sampler([&] {
     while (!done) {
-      rss.push_back(server.resident_kb());
+      rss.emplace_back(written.load(), server.resident_kb());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   });
@@ -60,6 +64,7 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
     if (rate > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(k / rate));
     if (!server.write(session.lines[k])) break;
     sent[k] = Clock::now();
+    written = k + 1;
   }
   server.close_and_wait();
   done = true;
@@ -82,17 +87,21 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
   out.events_per_second = session.lines.size() / std::max(1e-9, out.seconds);
   out.p50_ms = 1e3 * quantile(latency, 0.5);
   out.p99_ms = 1e3 * quantile(latency, 0.99);
-  rss.erase(std::remove(rss.begin(), rss.end(), 0L), rss.end());
-  if (!rss.empty()) {
-    out.rss_first_kb = rss.front();
-    out.rss_max_kb = *std::max_element(rss.begin(), rss.end());
-    out.rss_last_kb = rss.back();
+  // The pipe holds lines the server has not read yet: a sample counts from a tenth on.
+  const std::size_t tenth = session.lines.size() / 10;
+  for (const auto& [lines_in, kb] : rss) {
+    if (kb == 0 || lines_in < tenth) continue;
+    if (out.rss_tenth_kb == 0) out.rss_tenth_kb = kb;
+    out.rss_max_kb = std::max(out.rss_max_kb, kb);
+  }
+  if (out.rss_tenth_kb > 0) {
+    out.rss_growth = static_cast<double>(out.rss_max_kb) / out.rss_tenth_kb - 1;
   }
   return out;
 }
 
 int run_load(const std::string& binary, const LiveSessionOptions& options, std::uint64_t seed,
-             const std::string& dir, double rate) {
+             const std::string& dir, double rate, std::size_t compact_after) {
   const auto t0 = std::chrono::steady_clock::now();
   const GeneratedSession session = generate_live_session(seed, options);
   const double generation =
@@ -105,17 +114,18 @@ int run_load(const std::string& binary, const LiveSessionOptions& options, std::
       options.robots, options.tasks, session.tasks_done, session.lines.size(), positions,
       options.position_tick, generation, session.lines.size() / generation);
   std::cout << fmt::format("{:<10} {:>10} {:>9} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n",
-                           "serve", "events", "seconds", "events/s", "p50 ms", "p99 ms",
-                           "RSS first", "RSS max", "RSS last");
+                           "serve", "events", "seconds", "events/s", "p50 ms", "p99 ms", "RSS 10%",
+                           "RSS max", "growth");
   bool complete = true;
   for (const bool state : {false, true}) {
-    const LoadRun run = replay(binary, session, dir, state, rate);
+    const LoadRun run = replay(binary, session, dir, state, rate, compact_after);
     complete = complete && run.complete;
     std::cout << fmt::format(
-        "{:<10} {:>10} {:>9.2f} {:>12.0f} {:>10.3f} {:>10.3f} {:>8} MB {:>7} MB {:>7} MB{}\n",
+        "{:<10} {:>10} {:>9.2f} {:>12.0f} {:>10.3f} {:>10.3f} {:>7.1f} MB {:>7.1f} MB "
+        "{:>9.1f}%{}\n",
         state ? "--state" : "plain", session.lines.size(), run.seconds, run.events_per_second,
-        run.p50_ms, run.p99_ms, run.rss_first_kb / 1024, run.rss_max_kb / 1024,
-        run.rss_last_kb / 1024, run.complete ? "" : "  (replies missing)");
+        run.p50_ms, run.p99_ms, run.rss_tenth_kb / 1024.0, run.rss_max_kb / 1024.0,
+        100 * run.rss_growth, run.complete ? "" : "  (replies missing)");
   }
   return complete ? 0 : 1;
 }
@@ -146,6 +156,8 @@ int main(int argc, char** argv) {
       "side", po::value(&session.side)->default_value(session.side), "the map is side x side")(
       "rate", po::value<double>()->default_value(0),
       "--load: events per second written (0: as fast as the server reads)")(
+      "compact-after", po::value<std::size_t>()->default_value(256),
+      "--load: the server's --compact-after (0: it never lets finished tasks go)")(
       "write-session",
       "--load: only write the session (DIR/fleet.yaml, DIR/session.jsonl) to "
       "replay by hand, e.g. under a profiler: fleetplan serve DIR/fleet.yaml < DIR/session.jsonl");
@@ -164,7 +176,8 @@ int main(int argc, char** argv) {
     return lines ? 0 : 1;
   }
   if (vm.count("load")) {
-    return run_load(binary, session, first_seed, dir, vm["rate"].as<double>());
+    return run_load(binary, session, first_seed, dir, vm["rate"].as<double>(),
+                    vm["compact-after"].as<std::size_t>());
   }
   session.position_tick = 0;  // the crash test's sessions have no position updates
   int bad = 0, total_kills = 0, torn = 0;

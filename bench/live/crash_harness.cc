@@ -42,7 +42,8 @@ CrashOutcome run_crash_test(const std::string& binary, const GeneratedSession& s
   std::mt19937_64 rng(options.seed);
   std::size_t sent_before = 0;  // the furthest line sent so far
   for (;;) {
-    ServerProcess server(binary, {"serve", "--state", state, fleet});
+    ServerProcess server(binary, {"serve", "--compact-after", std::to_string(options.compact_after),
+                                  "--state", state, fleet});
     const std::string first = server.first_line();
     if (first.empty()) {
       out.problems.push_back("the server wrote nothing after a restart");

@@ -20,6 +20,9 @@ struct CrashOptions {
   std::uint64_t seed = 1;  // kill points and delays
   int max_burst = 60;      // lines written before a kill, at most
   double max_delay_ms = 3;  // then the kill comes after a random delay up to this
+  // The server's --compact-after: small, so that kills come before, during and after
+  // compactions (the uninterrupted replies are a session's without compaction).
+  std::size_t compact_after = 8;
 };
 
 struct CrashOutcome {

@@ -42,7 +42,10 @@ class Recorder {
   GeneratedSession run() {
     GeneratedSession out;
     out.fleet = fleet();
-    dispatcher::LiveSession session(dispatcher::read_fleet(out.fleet, "generated-fleet.yaml"), {});
+    dispatcher::LiveOptions live;
+    live.policy = options_.policy;
+    dispatcher::LiveSession session(dispatcher::read_fleet(out.fleet, "generated-fleet.yaml"),
+                                    live);
     schedule_tasks();
     while (!queue_.empty()) {
       Pending p = queue_.top();

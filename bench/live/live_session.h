@@ -20,6 +20,7 @@ struct LiveSessionOptions {
   double failure_probability = 0.05;  // of a start: the robot reports failed instead
   double side = 40;               // the map is side x side
   double position_tick = 0;       // > 0: a position update for every robot every this many minutes
+  std::string policy = "auction";  // the server's (the bridge answers its commands)
 };
 
 struct GeneratedSession {

@@ -6,13 +6,15 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string_view>
 
 namespace fleetplan::bench {
 
-ServerProcess::ServerProcess(const std::string& binary, const std::vector<std::string>& args) {
+ServerProcess::ServerProcess(const std::string& binary, const std::vector<std::string>& args)
+    : binary_(binary) {
   ::signal(SIGPIPE, SIG_IGN);  // writing to a killed server must not kill the caller
   int in[2], out[2];
   if (::pipe(in) != 0 || ::pipe(out) != 0) throw std::runtime_error("pipe failed");
@@ -94,7 +96,10 @@ int ServerProcess::close_and_wait() {
 long ServerProcess::resident_kb() const {
   if (pid_ <= 0) return 0;
   std::ifstream status("/proc/" + std::to_string(pid_) + "/status");
+  // Between fork and exec the child is a copy of this process: not the server yet.
+  const std::string name = std::filesystem::path(binary_).filename().string().substr(0, 15);
   for (std::string line; std::getline(status, line);) {
+    if (line.rfind("Name:", 0) == 0 && line.find(name) == std::string::npos) return 0;
     if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
   }
   return 0;

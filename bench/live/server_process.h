@@ -27,7 +27,7 @@ class ServerProcess {
   std::size_t lines_so_far();
   void kill();            // SIGKILL, then waits for the process and the reader
   int close_and_wait();   // closes stdin, waits; the exit code (-1 if killed by a signal)
-  long resident_kb() const;  // VmRSS now (0 once gone)
+  long resident_kb() const;  // VmRSS now (0 once gone, or not exec'd yet)
   pid_t pid() const { return pid_; }
   // Complete lines only (a line cut by a kill is not kept), with when they were read.
   const std::vector<std::string>& lines() const { return lines_; }
@@ -37,6 +37,7 @@ class ServerProcess {
   void finish();
   void read();
 
+  std::string binary_;
   pid_t pid_ = -1;
   int stdin_ = -1, stdout_ = -1;
   std::thread reader_;

@@ -24,6 +24,7 @@ int run_serve(const CommandArgs& cmd) {
   po::options_description options("options");
   add_common_options(options);
   std::string fleet_file, policy = "auction";
+  std::size_t compact_after = 256;
   options.add_options()("fleet", po::value(&fleet_file),
                         "fleet file or scenario (YAML): robots, named locations, tasks released "
                         "as the clock passes them; without it the fleet starts empty")(
@@ -32,7 +33,11 @@ int run_serve(const CommandArgs& cmd) {
       "no-summary", "do not write the summary line at the end")(
       "state", po::value<std::string>(),
       "durable state: a journal file; every input line is made durable before its replies are "
-      "written, and a server restarted with the same file resumes where it was (docs/live.md)");
+      "written, and a server restarted with the same file resumes where it was (docs/live.md)")(
+      "compact-after", po::value(&compact_after)->default_value(compact_after),
+      "let finished tasks go once this many have finished since the last time (and a quarter "
+      "of those listed): memory stays flat; the summary still covers the whole session; 0: "
+      "never (docs/live.md, \"Compaction\")");
   po::positional_options_description positional;
   positional.add("fleet", 1);
   po::variables_map vm;
@@ -56,6 +61,7 @@ int run_serve(const CommandArgs& cmd) {
                fleet.scenario.robots.size(), policy);
   dispatcher::LiveOptions live_options;
   live_options.policy = policy;
+  live_options.compact_after = compact_after;
   // A bridge reads each reply as soon as it is written: flush after every input line.
   const auto write = [](const std::vector<std::string>& lines) {
     for (const std::string& out : lines) std::cout << out << "\n";

@@ -45,6 +45,7 @@ LiveDispatcher::LiveDispatcher(const Scenario& fleet, const LiveOptions& options
   sim.policy = options.policy;
   sim.task_source = options.task_source;
   sim.replan = options.replan;
+  compact_after_ = options.compact_after;
   engine_ = std::make_unique<sim_detail::Engine>(fleet, sim, /*external_execution=*/true);
   engine_->advance_to(0);  // tasks of the fleet file released at minute 0
 }
@@ -101,11 +102,12 @@ void LiveDispatcher::index_names() const {
 int LiveDispatcher::task_index(const std::string& id) const {
   index_names();
   const auto it = task_of_id_.find(id);
-  return it == task_of_id_.end() ? -1 : it->second;
+  return it == task_of_id_.end() || it->second < 0 ? -1 : it->second;
 }
 
 bool LiveDispatcher::has_task(const std::string& id) const {
-  return task_index(id) >= 0;
+  index_names();
+  return task_of_id_.count(id) > 0;  // also one that left in a compaction
 }
 
 const Action& LiveDispatcher::action(int task, int index) const {
@@ -243,6 +245,9 @@ std::vector<Command> LiveDispatcher::take_commands() {
       default:
         continue;  // rounds, arrivals, completions: the bridge knows or does not need them
     }
+    finished_since_compaction_ += event.kind == EventKind::kTaskCompleted ||
+                                  event.kind == EventKind::kTaskFailed ||
+                                  event.kind == EventKind::kActionUnassignable;
     c.time = event.time;
     c.robot = event.robot;
     c.task = event.task;
@@ -265,7 +270,25 @@ std::vector<Command> LiveDispatcher::take_commands() {
     }
     commands.push_back(std::move(c));
   }
+  if (compact_after_ > 0 && finished_since_compaction_ >= compact_after_ &&
+      4 * finished_since_compaction_ >= scenario().tasks.size()) {
+    compact();
+  }
   return commands;
+}
+
+// Every event has been read: the engine lets the finished tasks go and numbers the others anew.
+void LiveDispatcher::compact() {
+  index_names();
+  const sim_detail::Engine::Compaction done = engine_->compact();
+  next_event_ = 0;  // the events went too
+  finished_since_compaction_ = 0;
+  ++compactions_;
+  tasks_compacted_ += done.removed.size();
+  for (const std::string& id : done.removed) task_of_id_[id] = kCompacted;
+  const Scenario& s = scenario();
+  for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) task_of_id_[s.tasks[t].id] = t;
+  tasks_indexed_ = s.tasks.size();
 }
 
 SimulationResult LiveDispatcher::finish() {

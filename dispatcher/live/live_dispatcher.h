@@ -80,6 +80,12 @@ struct LiveOptions {
   // scenario (pipeline/release_planner.h).
   TaskSource task_source;
   TaskReplanner replan;
+  // Compaction (docs/live.md, "Compaction"): once this many tasks finished since the last
+  // compaction, and at least a quarter of the tasks listed, the finished ones leave the run -
+  // memory stays flat in a session left running. finish() then reports the events, bars and
+  // outcomes since, and metrics over the whole session. 0: never (`fleetplan serve` compacts
+  // after 256; a session with a world never compacts yet).
+  std::size_t compact_after = 0;
 };
 
 class LiveDispatcher {
@@ -120,8 +126,11 @@ class LiveDispatcher {
   // Task `task`'s `index`-th action: its graph's, then those of plans made again ("pick@2").
   const Action& action(int task, int index) const;
 
-  // The commands produced since the last call, in order.
+  // The commands produced since the last call, in order. Compacts (LiveOptions::compact_after)
+  // when it is time.
   std::vector<Command> take_commands();
+  std::size_t compactions() const { return compactions_; }
+  std::size_t tasks_compacted() const { return tasks_compacted_; }
   // Ends the session: open bars are closed at now() and the run is reported as the simulator
   // reports one (events, Gantt segments, outcomes with reasons, metrics). No input after it.
   SimulationResult finish();
@@ -138,8 +147,15 @@ class LiveDispatcher {
   std::unique_ptr<sim_detail::Engine> engine_;
   std::size_t next_event_ = 0;
   bool finished_ = false;
-  mutable std::unordered_map<std::string, int> robot_of_name_, task_of_id_;  // the first of a name
+  void compact();
+
+  // The first of a name; a task that left in a compaction stays, as kCompacted.
+  static constexpr int kCompacted = -2;
+  mutable std::unordered_map<std::string, int> robot_of_name_, task_of_id_;
   mutable std::size_t robots_indexed_ = 0, tasks_indexed_ = 0;
+  std::size_t compact_after_ = 0;
+  std::size_t finished_since_compaction_ = 0;  // tasks done or failed, actions unassignable
+  std::size_t compactions_ = 0, tasks_compacted_ = 0;
 };
 
 }  // namespace fleetplan::dispatcher

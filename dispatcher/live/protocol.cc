@@ -439,6 +439,10 @@ std::vector<std::string> LiveSession::handle_lines(const std::vector<std::string
 }
 
 std::string LiveSession::summary() {
+  if (dispatcher_->compactions() > 0) {
+    spdlog::info("compaction: {} finished task(s) let go in {} compaction(s)",
+                 dispatcher_->tasks_compacted(), dispatcher_->compactions());
+  }
   const SimulationResult result = dispatcher_->finish();
   const Metrics& m = result.metrics;
   Json j;

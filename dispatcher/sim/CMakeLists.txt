@@ -16,6 +16,7 @@ add_library(fleetplan_sim
   separation.cc
   temporal_demands.cc
   replans.cc
+  compaction.cc
 )
 target_link_libraries(fleetplan_sim PUBLIC fleetplan_policies fleetplan_model PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_sim)

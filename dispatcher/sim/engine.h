@@ -30,11 +30,13 @@
 //               state (estimates.h), which reads the run's (run_state.h).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <optional>
 #include <queue>
 #include <random>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +46,7 @@
 #include "dispatcher/sim/estimates.h"
 #include "dispatcher/sim/faults.h"
 #include "dispatcher/sim/offers.h"
+#include "dispatcher/sim/renumbering.h"
 #include "dispatcher/sim/result.h"
 #include "dispatcher/sim/run_state.h"
 #include "dispatcher/sim/simulator.h"
@@ -76,6 +79,14 @@ struct QueuedEvent {
     if (index != o.index) return index > o.index;
     return seq > o.seq;
   }
+};
+
+// The event queue; compaction reaches its container to renumber what is queued.
+class EventQueue
+    : public std::priority_queue<QueuedEvent, std::vector<QueuedEvent>, std::greater<>> {
+ public:
+  std::vector<QueuedEvent>& items() { return c; }
+  void reorder() { std::make_heap(c.begin(), c.end(), comp); }
 };
 
 class Engine {
@@ -113,6 +124,18 @@ class Engine {
                                                   : 0;
   }
   SimulationResult finish_run();  // outcomes and metrics so far; once, the last call
+
+  // Live mode (compaction.cc, docs/live.md "Compaction"): the finished tasks - done, or with
+  // nothing left that can happen - leave the run, and the others are numbered anew (in the same
+  // order); their figures, and those of the events and bars so far, are folded into the
+  // result's CompactedRun. Call it when every event so far has been read: the events go too.
+  // Returns the ids of the tasks that left (none without compaction: a run with a task source
+  // or a replanner keeps a world that counts on every step's number).
+  struct Compaction {
+    std::vector<std::string> removed;  // ids of the tasks that left
+    Renumbering numbers;
+  };
+  Compaction compact();
   // The steps done and in flight (what a task source and a replanner see).
   RunProgress progress() const;
 
@@ -157,6 +180,11 @@ class Engine {
   void emit(EventKind kind, int robot, int action, std::string detail = {});
   void emit_task(EventKind kind, int task, std::string detail = {});
   void finalize(bool stopped);  // outcomes.cc
+  // compaction.cc
+  bool removable(int task, const std::vector<char>& pinned) const;
+  void fold_task(int task, std::set<std::string>& failed);
+  void fold_history(std::set<std::string>& failed);
+  void renumber(const Renumbering& numbers);
   bool is_emergency(int action) const;
   bool ready(int action) const {
     return actions_[action].preds_left == 0 && actions_[action].start_waits == 0 &&
@@ -204,7 +232,7 @@ class Engine {
   std::mt19937_64 failure_rng_;                  // Scenario::failure_probability draws
   std::optional<PlannedTask> probe_;            // replan_task: the failed task's new plan
   std::uint64_t seq_ = 0;
-  std::priority_queue<QueuedEvent, std::vector<QueuedEvent>, std::greater<>> queue_;
+  EventQueue queue_;
   std::vector<ActionState> actions_;
   std::vector<RobotRun> robots_;
   std::vector<TaskRun> tasks_;

@@ -48,6 +48,8 @@ class Estimates {
   // A round's times: per action its ready time, task and tail; per robot its free time and held
   // work; per pair arrival, span and delay (where suitability > 0). Starts a fresh memo.
   void fill_round_times(RoundProblem& problem);
+  // Compaction (compaction.cc): the memo is per round, and the actions are numbered anew.
+  void forget() { std::vector<Estimate>().swap(estimates_); }
 
  private:
   void begin_estimates();

@@ -93,6 +93,20 @@ std::vector<int> Faults::lost(int action) {
   return bars;
 }
 
+int Faults::first_bar() const {
+  int first = std::numeric_limits<int>::max();
+  for (const Partial& kept : partials_) {
+    for (int k : kept.segments) first = std::min(first, k);
+  }
+  return first;
+}
+
+void Faults::bars_folded(int folded) {
+  for (Partial& kept : partials_) {
+    for (int& k : kept.segments) k -= folded;
+  }
+}
+
 bool Engine::may_serve(int r) const {
   return robots_[r].state != RobotState::kFailed || faults_.returning(r);
 }

@@ -5,7 +5,10 @@
 // service and back, fleet events) keeps it up to date and acts on what it answers.
 #pragma once
 
+#include <limits>
 #include <vector>
+
+#include "dispatcher/sim/renumbering.h"
 
 namespace fleetplan::dispatcher::sim_detail {
 
@@ -34,6 +37,12 @@ class Faults {
   Attempt begin(int action, int robot);
   // The run ends with the action not done: the bars of its attempts are lost work.
   std::vector<int> lost(int action);
+
+  // Compaction (compaction.cc): the first bar an action's attempts still count on (max int:
+  // none); the bars before `folded` gone from the result; the actions numbered anew.
+  int first_bar() const;
+  void bars_folded(int folded);
+  void renumber(const Renumbering& numbers) { numbers.move_actions(partials_); }
 
  private:
   struct Partial {

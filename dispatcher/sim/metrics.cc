@@ -1,5 +1,6 @@
 // Metrics of one run (result.h), from the Gantt segments and the outcomes alone, so that a
-// report can recompute them from a saved result.
+// report can recompute them from a saved result. A live session's compaction folded the
+// finished part of its run into result.compacted: the sums start from there.
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -11,11 +12,19 @@ namespace fleetplan::dispatcher {
 
 Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result) {
   Metrics metrics;
+  const CompactedRun& before = result.compacted;
   std::map<std::string, int> index;
   for (const Robot& robot : scenario.robots) {
     index.emplace(robot.name, static_cast<int>(metrics.robots.size()));
     metrics.robots.push_back(RobotMetrics{robot.name});
   }
+  for (const RobotMetrics& folded : before.robots) {
+    auto it = index.find(folded.robot);
+    if (it != index.end()) metrics.robots[it->second] = folded;
+  }
+  metrics.lost_work = before.lost_work;
+  metrics.makespan = before.makespan;
+  metrics.actions_not_done = before.actions_not_done;
   for (const Segment& segment : result.segments) {
     auto it = index.find(segment.robot);
     if (it == index.end()) continue;
@@ -48,13 +57,19 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
       ++metrics.actions_not_done;
     }
   }
-  for (const Segment& segment : result.segments) {
+  const auto add_down = [&](const Segment& segment) {
     auto it = index.find(segment.robot);
-    if (segment.kind != SegmentKind::kDown || it == index.end()) continue;
+    if (segment.kind != SegmentKind::kDown || it == index.end()) return;
     metrics.robots[it->second].down +=
         std::max(0.0, std::min(segment.end, metrics.makespan) - segment.start);
-  }
-  std::set<std::string> failed_tasks;
+  };
+  for (const Segment& segment : before.down) add_down(segment);
+  for (const Segment& segment : result.segments) add_down(segment);
+  metrics.robot_faults = before.robot_faults;
+  metrics.action_failures = before.action_failures;
+  metrics.replans = before.replans;
+  metrics.tasks_recovered = before.tasks_recovered;
+  std::set<std::string> failed_tasks(before.failed_tasks.begin(), before.failed_tasks.end());
   for (const Event& event : result.events) {
     metrics.robot_faults += event.kind == EventKind::kRobotFailed;
     metrics.action_failures += event.kind == EventKind::kActionFailed;
@@ -73,7 +88,14 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
     metrics.total_busy += robot.busy;
     metrics.total_idle += robot.idle;
   }
-  int started = 0, completed = 0, emergencies = 0;
+  int started = before.tasks_started, completed = before.tasks_done,
+      emergencies = before.emergencies_started;
+  metrics.tasks_total = before.tasks_total;
+  metrics.tasks_done = before.tasks_done;
+  metrics.deadline_misses = before.deadline_misses;
+  metrics.mean_response = before.response_sum;
+  metrics.mean_completion = before.completion_sum;
+  metrics.emergency_response = before.emergency_response_sum;
   for (const TaskOutcome& task : result.tasks) {
     ++metrics.tasks_total;
     if (task.first_start >= 0) {

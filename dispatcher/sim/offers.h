@@ -21,6 +21,7 @@
 
 #include "dispatcher/policies/policy.h"
 #include "dispatcher/sim/estimates.h"
+#include "dispatcher/sim/renumbering.h"
 #include "dispatcher/sim/run_state.h"
 #include "dispatcher/sim/temporal_demands.h"
 
@@ -75,6 +76,8 @@ class Offers {
   void open_once(int rep);  // unless it is on offer already
   bool any_open() const { return !open_reps_.empty(); }
   const std::vector<int>& open_reps() const { return open_reps_; }
+  // Compaction (compaction.cc): the groups on offer under their new numbers.
+  void renumber(const Renumbering& numbers) { numbers.actions_in(open_reps_); }
 
   // A round: the policy's answer to the problem built from the run's state now. `may_defer`:
   // the policy may keep an action on offer for later (RoundProblem::may_defer).

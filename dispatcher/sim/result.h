@@ -4,6 +4,7 @@
 // The simulator (sim/simulator.h) fills it; report/ renders it (table, SVG, JSON, JSON lines).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,33 @@ struct RoundStatistics {
   double total_value = 0;  // sum of v_ij of the assignments made
 };
 
+// What a live session's compaction (docs/live.md, "Compaction") took out of a result: the
+// finished tasks' outcomes and the bars, events and rounds before them, as the figures the
+// metrics need (compute_metrics() starts from these and goes on with what the result still
+// lists, in the same order, so the sums come out as without compaction).
+struct CompactedRun {
+  std::vector<RobotMetrics> robots;  // wait, travel, busy and actions_done so far, by name
+  std::vector<Segment> down;         // kDown bars (clipped at the makespan only at the end)
+  double lost_work = 0;
+  double makespan = 0;
+  int actions_not_done = 0;
+  int robot_faults = 0;
+  int action_failures = 0;
+  int replans = 0;
+  int tasks_recovered = 0;
+  std::vector<std::string> failed_tasks;  // tasks still listed with an action failure folded
+  int tasks_total = 0;
+  int tasks_done = 0;
+  int tasks_started = 0;
+  int emergencies_started = 0;
+  int deadline_misses = 0;
+  double response_sum = 0;
+  double completion_sum = 0;
+  double emergency_response_sum = 0;
+  // How much left the result: tasks, actions, events, bars (not counting `down`), rounds.
+  std::size_t tasks = 0, actions = 0, events = 0, segments = 0, rounds = 0;
+};
+
 struct SimulationResult {
   std::string policy;
   std::string scenario;
@@ -135,6 +163,7 @@ struct SimulationResult {
   std::vector<TaskOutcome> tasks;
   std::vector<RoundStatistics> rounds;
   double replanning_seconds = 0;  // wall time spent planning tasks again (Metrics has it too)
+  CompactedRun compacted;         // live mode: what compaction took out of the lists above
   Metrics metrics;
 };
 

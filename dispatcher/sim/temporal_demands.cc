@@ -192,4 +192,27 @@ TemporalDemands::Impossible TemporalDemands::drop_reservations(int r) {
   return work;
 }
 
+void TemporalDemands::pin_reserved(std::vector<char>& pinned) const {
+  for (const std::vector<int>& reserved : reserved_for_) {
+    for (int action : reserved) pinned[action] = 1;
+  }
+}
+
+void TemporalDemands::renumber(const Renumbering& numbers) {
+  numbers.move_actions(actions_);
+  for (ActionDemands& demands : actions_) {
+    std::size_t out = 0;
+    for (auto& [other, why] : demands.separated) {
+      const int id = numbers.new_action(other);
+      if (id >= 0) demands.separated[out++] = {id, std::move(why)};
+    }
+    demands.separated.resize(out);
+    numbers.actions_in(demands.companions);
+    numbers.actions_in(demands.reserves_for);
+    numbers.actions_in(demands.must_precede);
+  }
+  for (std::vector<int>& reserved : reserved_for_) numbers.actions_in(reserved);
+  numbers.move_tasks(temporal_);
+}
+
 }  // namespace fleetplan::dispatcher::sim_detail

@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "dispatcher/sim/renumbering.h"
 #include "dispatcher/sim/run_state.h"
 
 namespace fleetplan::dispatcher::sim_detail {
@@ -78,6 +79,11 @@ class TemporalDemands {
   bool reserved_for(int robot, int action) const;
   // A reserved robot may still do what must start before the action it stays for ends.
   bool reserved_may_do(int robot, int action) const;
+
+  // Compaction (compaction.cc): the actions robots stay for are marked in `pinned` (their
+  // tasks stay); then everything under the new numbers.
+  void pin_reserved(std::vector<char>& pinned) const;
+  void renumber(const Renumbering& numbers);
 
  private:
   struct ActionDemands {

@@ -15,3 +15,7 @@ fleetplan_add_test(durable_test
           ${PROJECT_SOURCE_DIR}/bench/live/server_process.cc
   LIBS fleetplan_live nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(durable_test fleetplan)
+# Compaction: sessions replayed with and without it (the generator is bench/live's).
+fleetplan_add_test(compaction_test
+  SOURCES compaction_test.cc ${PROJECT_SOURCE_DIR}/bench/live/live_session.cc
+  LIBS fleetplan_live nlohmann_json::nlohmann_json)

@@ -1,0 +1,137 @@
+// Compaction of a live session (docs/live.md, "Compaction"): finished tasks leave the run and the
+// others are numbered anew, and nothing a bridge sees changes - every reply and the summary are
+// those of the session without compaction - while the tasks the run keeps stay few.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench/live/live_session.h"
+#include "dispatcher/live/fleet_reader.h"
+#include "dispatcher/live/live_dispatcher.h"
+#include "dispatcher/live/protocol.h"
+#include "dispatcher/policies/policy.h"
+
+namespace fleetplan::dispatcher {
+namespace {
+
+struct Replayed {
+  std::vector<std::string> replies;
+  std::size_t compactions = 0, compacted = 0, tasks_listed = 0;
+};
+
+Replayed replay(const bench::GeneratedSession& session, std::size_t compact_after,
+                const std::string& policy = "auction") {
+  LiveOptions options;
+  options.policy = policy;
+  options.compact_after = compact_after;
+  LiveSession live(read_fleet(session.fleet, "generated-fleet.yaml"), options);
+  Replayed out;
+  for (const std::string& line : session.lines) {
+    for (std::string& reply : live.handle_line(line)) out.replies.push_back(std::move(reply));
+  }
+  out.compactions = live.dispatcher().compactions();
+  out.compacted = live.dispatcher().tasks_compacted();
+  out.tasks_listed = live.dispatcher().scenario().tasks.size();
+  out.replies.push_back(live.summary());
+  return out;
+}
+
+void expect_same(const Replayed& plain, const Replayed& compacted) {
+  ASSERT_EQ(plain.replies.size(), compacted.replies.size());
+  for (std::size_t k = 0; k < plain.replies.size(); ++k) {
+    ASSERT_EQ(plain.replies[k], compacted.replies[k]) << "reply " << k;
+  }
+}
+
+TEST(CompactionTest, RepliesAndSummaryAreThoseOfTheSessionWithoutIt) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    bench::LiveSessionOptions options;
+    options.robots = 6;
+    options.tasks = 150;
+    options.mean_gap = seed % 2 ? 1.0 : 0.3;  // a fleet that keeps up, and one with a backlog
+    options.leave_probability = 0.1;          // robots leave mid-trip and mid-action, rejoin
+    options.failure_probability = 0.15;
+    options.position_tick = seed == 4 ? 2.0 : 0;
+    const bench::GeneratedSession session = bench::generate_live_session(seed, options);
+    const Replayed plain = replay(session, 0);
+    const Replayed compacted = replay(session, 1);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_EQ(plain.compactions, 0u);
+    EXPECT_GT(compacted.compactions, 5u);
+    EXPECT_GT(compacted.compacted, 100u);
+    // The run keeps only what is not finished, and what finished since the last compaction.
+    EXPECT_LT(compacted.tasks_listed, 60u);
+    EXPECT_EQ(plain.tasks_listed, 150u);
+    expect_same(plain, compacted);
+    // The generator's own replies are those of a session without compaction.
+    ASSERT_EQ(session.replies.size(), plain.replies.size());
+    EXPECT_EQ(session.replies.back(), plain.replies.back());
+  }
+}
+
+TEST(CompactionTest, EveryPolicyAnswersAsWithoutIt) {
+  for (const std::string& policy : policy_names()) {
+    SCOPED_TRACE(policy);
+    bench::LiveSessionOptions options;
+    options.robots = 5;
+    options.tasks = 80;
+    options.mean_gap = 0.5;
+    options.policy = policy;
+    options.side = 10;  // the paper's value (auction-paper, optimal-round) serves a small map only
+    const bench::GeneratedSession session = bench::generate_live_session(11, options);
+    const Replayed compacted = replay(session, 1, policy);
+    EXPECT_GT(compacted.compacted, 20u);
+    expect_same(replay(session, 0, policy), compacted);
+    EXPECT_EQ(session.replies.back(), compacted.replies.back());
+  }
+}
+
+Task one_step(const std::string& id, double x) {
+  Task task;
+  task.id = id;
+  Action go;
+  go.name = "go";
+  go.capability = "move";
+  go.location.point = {x, 0};
+  go.duration = 1.0;
+  task.graph.actions.push_back(go);
+  return task;
+}
+
+TEST(CompactionTest, ATaskThatLeftKeepsItsIdAndItsFigures) {
+  Scenario fleet;
+  Robot robot;
+  robot.name = "r1";
+  robot.capabilities = {{"move", 1.0}};
+  fleet.robots.push_back(robot);
+  LiveOptions options;
+  options.compact_after = 1;
+  LiveDispatcher live(fleet, options);
+  for (int k = 0; k < 4; ++k) {
+    const std::string id = "t" + std::to_string(k);
+    live.release_task(one_step(id, k + 1));
+    live.take_commands();
+    live.arrived("r1");
+    live.take_commands();
+    live.advance_to(live.now() + 1);
+    live.finished("r1");
+    live.take_commands();  // done: compacted here
+  }
+  EXPECT_GT(live.tasks_compacted(), 0u);
+  EXPECT_LT(live.scenario().tasks.size(), 4u);
+  EXPECT_TRUE(live.has_task("t0"));
+  EXPECT_THROW(live.release_task(one_step("t0", 1)), LiveError);  // an id is never reused
+  const SimulationResult result = live.finish();
+  EXPECT_EQ(result.metrics.tasks_total, 4);
+  EXPECT_EQ(result.metrics.tasks_done, 4);
+  ASSERT_EQ(result.metrics.robots.size(), 1u);
+  EXPECT_EQ(result.metrics.robots[0].actions_done, 4);
+  EXPECT_DOUBLE_EQ(result.metrics.robots[0].busy, 4.0);
+  EXPECT_GT(result.compacted.tasks, 0u);
+  EXPECT_LT(result.tasks.size(), 4u);  // the outcomes listed are those not compacted
+}
+
+}  // namespace
+}  // namespace fleetplan::dispatcher
