@@ -19,7 +19,7 @@ include(cmake/Sanitizers.cmake)  # FLEETPLAN_SANITIZE
 include(cmake/Fuzz.cmake)        # FLEETPLAN_FUZZ (clang)
 
 # Every dependency comes from Debian's packages; nothing is downloaded.
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options serialization)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -35,6 +35,10 @@ struct LoadRun {
   // between the two (compaction keeps it flat: docs/live.md, "Compaction").
   long rss_tenth_kb = 0, rss_max_kb = 0;
   double rss_growth = 0;
+  // --state: the state files at the end (journal and snapshot), and a restart on them: the
+  // seconds until the server says where it resumes.
+  std::uintmax_t journal_bytes = 0, snapshot_bytes = 0;
+  double restart_seconds = 0;
   bool complete = false;
 };
 
@@ -45,6 +49,7 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
   const std::string fleet = dir + "/fleet.yaml", journal = dir + "/load.journal";
   std::ofstream(fleet) << session.fleet;
   std::filesystem::remove(journal);
+  std::filesystem::remove(journal + ".snapshot");
   std::vector<std::string> args{"serve", "--compact-after", std::to_string(compact_after)};
   if (state) args.insert(args.end(), {"--state", journal});
   args.push_back(fleet);
@@ -97,6 +102,20 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
   if (out.rss_tenth_kb > 0) {
     out.rss_growth = static_cast<double>(out.rss_max_kb) / out.rss_tenth_kb - 1;
   }
+  if (state) {
+    const auto size = [](const std::string& path) {
+      std::error_code error;
+      const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+      return error ? std::uintmax_t{0} : bytes;
+    };
+    out.journal_bytes = size(journal);
+    out.snapshot_bytes = size(journal + ".snapshot");
+    const auto r0 = Clock::now();
+    ServerProcess again(binary, args);
+    again.first_line();  // `resumed`
+    out.restart_seconds = std::chrono::duration<double>(Clock::now() - r0).count();
+    again.kill();
+  }
   return out;
 }
 
@@ -126,6 +145,12 @@ int run_load(const std::string& binary, const LiveSessionOptions& options, std::
         state ? "--state" : "plain", session.lines.size(), run.seconds, run.events_per_second,
         run.p50_ms, run.p99_ms, run.rss_tenth_kb / 1024.0, run.rss_max_kb / 1024.0,
         100 * run.rss_growth, run.complete ? "" : "  (replies missing)");
+    if (state) {
+      std::cout << fmt::format(
+          "{:<10} state at the end: journal {:.1f} MB, snapshot {:.1f} MB; a restart on it "
+          "resumes in {:.2f} s\n",
+          "", run.journal_bytes / 1048576.0, run.snapshot_bytes / 1048576.0, run.restart_seconds);
+    }
   }
   return complete ? 0 : 1;
 }

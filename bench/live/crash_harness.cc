@@ -34,6 +34,7 @@ CrashOutcome run_crash_test(const std::string& binary, const GeneratedSession& s
   const std::string fleet = dir + "/fleet.yaml", state = dir + "/state.journal";
   std::ofstream(fleet) << session.fleet;
   std::filesystem::remove(state);
+  std::filesystem::remove(state + ".snapshot");  // a new state: no snapshot of an old one
 
   std::map<std::uint64_t, std::string> reference, seen;
   for (const std::string& reply : session.replies) reference[number_of(reply)] = reply;
@@ -43,6 +44,7 @@ CrashOutcome run_crash_test(const std::string& binary, const GeneratedSession& s
   std::size_t sent_before = 0;  // the furthest line sent so far
   for (;;) {
     ServerProcess server(binary, {"serve", "--compact-after", std::to_string(options.compact_after),
+                                  "--snapshot-after", std::to_string(options.snapshot_after),
                                   "--state", state, fleet});
     const std::string first = server.first_line();
     if (first.empty()) {

@@ -23,6 +23,8 @@ struct CrashOptions {
   // The server's --compact-after: small, so that kills come before, during and after
   // compactions (the uninterrupted replies are a session's without compaction).
   std::size_t compact_after = 8;
+  // The server's --snapshot-after: small, so that kills come around snapshots too.
+  std::uint64_t snapshot_after = 100;
 };
 
 struct CrashOutcome {

@@ -25,6 +25,7 @@ int run_serve(const CommandArgs& cmd) {
   add_common_options(options);
   std::string fleet_file, policy = "auction";
   std::size_t compact_after = 256;
+  std::uint64_t snapshot_after = dispatcher::DurableSession::kSnapshotAfter;
   options.add_options()("fleet", po::value(&fleet_file),
                         "fleet file or scenario (YAML): robots, named locations, tasks released "
                         "as the clock passes them; without it the fleet starts empty")(
@@ -37,7 +38,11 @@ int run_serve(const CommandArgs& cmd) {
       "compact-after", po::value(&compact_after)->default_value(compact_after),
       "let finished tasks go once this many have finished since the last time (and a quarter "
       "of those listed): memory stays flat; the summary still covers the whole session; 0: "
-      "never (docs/live.md, \"Compaction\")");
+      "never (docs/live.md, \"Compaction\")")(
+      "snapshot-after", po::value(&snapshot_after)->default_value(snapshot_after),
+      "with --state: write a snapshot of the session and start the journal afresh every this "
+      "many lines, so the state file stays small and a restart is quick; 0: never (a session "
+      "with a world is not snapshotted yet)");
   po::positional_options_description positional;
   positional.add("fleet", 1);
   po::variables_map vm;
@@ -74,7 +79,7 @@ int run_serve(const CommandArgs& cmd) {
   std::vector<std::string> lines;
   if (vm.count("state")) {
     dispatcher::DurableSession session(std::move(fleet), live_options,
-                                       vm["state"].as<std::string>(), fleet_text);
+                                       vm["state"].as<std::string>(), fleet_text, snapshot_after);
     write(session.resume_lines());
     while (!session.ended() && input.next(lines)) session.handle_lines(lines, write);
     if (!vm.count("no-summary")) write({session.summary()});

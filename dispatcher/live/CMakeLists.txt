@@ -7,6 +7,7 @@ add_library(fleetplan_live
   line_batches.cc
   live_dispatcher.cc
   protocol.cc
+  session_snapshot.cc
 )
 target_link_libraries(fleetplan_live
   PUBLIC fleetplan_sim fleetplan_io fleetplan_pipeline fleetplan_model

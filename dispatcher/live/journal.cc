@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <iterator>
+#include <sstream>
 
 #include "planner/errors.h"
 
@@ -71,11 +73,11 @@ std::uint32_t crc32(std::string_view bytes) {
   return crc.checksum();
 }
 
-Journal::Journal(std::string path, std::uint32_t fleet) : path_(std::move(path)) {
+Journal::Journal(std::string path, std::uint32_t fleet) : path_(std::move(path)), fleet_(fleet) {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) io_error(path_, "cannot open it");
   const std::string text = read_all(fd_, path_);
-  const std::string header = fmt::format("{}{:08x}\n", kMagic, fleet);
+  std::string header = fmt::format("{}{:08x}\n", kMagic, fleet);
   if (text.empty()) {
     write_all(fd_, header, path_);
     if (::fsync(fd_) != 0) io_error(path_, "cannot sync it");
@@ -85,6 +87,16 @@ Journal::Journal(std::string path, std::uint32_t fleet) : path_(std::move(path))
     ::close(fd_);
     throw planner::InputError({path_, 1, 1, ""},
                               "'" + path_ + "' is not a fleetplan state file (journal)");
+  }
+  // After a snapshot: "<magic><fleet> <base>\n".
+  if (text.compare(0, header.size() - 1, header, 0, header.size() - 1) == 0 &&
+      text.size() > header.size() && text[header.size() - 1] == ' ') {
+    const std::size_t end = text.find('\n', header.size());
+    const char* first = text.data() + header.size();
+    const char* last = end == std::string::npos ? first : text.data() + end;
+    if (std::from_chars(first, last, base_).ptr == last && last != first) {
+      header = text.substr(0, end + 1);
+    }
   }
   if (text.compare(0, header.size(), header) != 0) {
     ::close(fd_);
@@ -109,6 +121,81 @@ Journal::Journal(std::string path, std::uint32_t fleet) : path_(std::move(path))
 
 Journal::~Journal() {
   if (fd_ >= 0) ::close(fd_);
+}
+
+namespace {
+
+// Writes `bytes` to `path` beside it (path.tmp), syncs, renames it over `path` and syncs the
+// directory: after a crash `path` is the old file or the new one, whole.
+void replace_file(const std::string& path, std::string_view bytes) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) io_error(tmp, "cannot create it");
+  write_all(fd, bytes, tmp);
+  if (::fsync(fd) != 0) io_error(tmp, "cannot sync it");
+  ::close(fd);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) io_error(path, "cannot rename it");
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const int dir_fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd < 0) io_error(path, "cannot open its directory");
+  if (::fsync(dir_fd) != 0) io_error(path, "cannot sync its directory");
+  ::close(dir_fd);
+}
+
+constexpr std::string_view kSnapshotMagic = "fleetplan-snapshot 1 ";
+
+}  // namespace
+
+void Journal::restart(std::uint64_t base) {
+  replace_file(path_, fmt::format("{}{:08x} {}\n", kMagic, fleet_, base));
+  ::close(fd_);
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CLOEXEC);
+  if (fd_ < 0) io_error(path_, "cannot open it");
+  if (::lseek(fd_, 0, SEEK_END) < 0) io_error(path_, "cannot seek in it");
+  base_ = base;
+}
+
+std::string snapshot_path(const std::string& journal_path) {
+  return journal_path + ".snapshot";
+}
+
+std::optional<Snapshot> read_snapshot(const std::string& path, std::uint32_t fleet) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 && errno == ENOENT) return std::nullopt;
+  if (fd < 0) io_error(path, "cannot open it");
+  const std::string text = read_all(fd, path);
+  ::close(fd);
+  const auto bad = [&](const std::string& why) {
+    return planner::InputError({path, 1, 1, ""}, "the snapshot '" + path + "' " + why);
+  };
+  if (text.compare(0, kSnapshotMagic.size(), kSnapshotMagic) != 0) {
+    throw bad("is not a fleetplan snapshot");
+  }
+  std::istringstream header(text.substr(kSnapshotMagic.size(), text.find('\n')));
+  std::string fleet_hex;
+  Snapshot snapshot;
+  std::size_t bytes = 0;
+  std::string crc_hex;
+  header >> fleet_hex >> snapshot.lines >> bytes >> crc_hex;
+  const std::size_t start = text.find('\n') + 1;
+  if (!header || start == 0) throw bad("has a damaged header");
+  if (fleet_hex != fmt::format("{:08x}", fleet)) {
+    throw bad("was written for another fleet file: serve the file it was made with");
+  }
+  snapshot.state = text.substr(start);
+  if (snapshot.state.size() != bytes || fmt::format("{:08x}", crc32(snapshot.state)) != crc_hex) {
+    throw bad(
+        "does not check (damaged on disk?): its lines are no longer in the journal, so "
+        "the state cannot be restored");
+  }
+  return snapshot;
+}
+
+void write_snapshot(const std::string& path, std::uint32_t fleet, const Snapshot& snapshot) {
+  std::string text = fmt::format("{}{:08x} {} {} {:08x}\n", kSnapshotMagic, fleet, snapshot.lines,
+                                 snapshot.state.size(), crc32(snapshot.state));
+  text += snapshot.state;
+  replace_file(path, text);
 }
 
 void Journal::append(const std::vector<std::string>& payloads) {

@@ -2,8 +2,9 @@
 // every input line, appended and fsync'd before the replies it causes are written, so that a
 // server restarted with the same PATH replays the lines and is exactly where it was.
 //
-// Format: a header line "fleetplan-journal 1 <fleet>\n" (the crc32 of the fleet file's text:
-// the journal replays only against the same file), then one record per line:
+// Format: a header line "fleetplan-journal 1 <fleet>[ <base>]\n" (the crc32 of the fleet file's
+// text: the journal replays only against the same file; `base`: the lines of the session before
+// its first record, which a snapshot holds - none when absent), then one record per line:
 // "<length> <crc32, 8 hex digits> <payload>\n", the payload a line as read (no newline in it).
 // A record torn by a crash mid-write - short, without its newline, or whose checksum does not
 // match - is detected on open, reported, and cut off with everything after it: a journal is
@@ -11,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,12 +40,34 @@ class Journal {
   void append(std::string_view payload) { append(std::vector<std::string>{std::string(payload)}); }
   // Records kept in memory: records() is for the replay on open; append() does not grow it.
   void forget_records() { records_.clear(); records_.shrink_to_fit(); }
+  // The session's lines before the first record (in a snapshot).
+  std::uint64_t base() const { return base_; }
+  // Starts afresh after a snapshot of the first `base` lines: the new journal (no records) is
+  // written beside, synced and renamed over the old one - a crash leaves one or the other.
+  void restart(std::uint64_t base);
 
  private:
   std::string path_;
+  std::uint32_t fleet_ = 0;
   int fd_ = -1;
   std::vector<std::string> records_;
   std::size_t dropped_ = 0;
+  std::uint64_t base_ = 0;
 };
+
+// The snapshot beside a journal (docs/live.md, "Durable state"): "<journal>.snapshot", a header
+// line "fleetplan-snapshot 1 <fleet> <lines> <bytes> <crc32>\n" and the session's state after
+// its first `lines` lines (`bytes` of it, with its checksum). Written beside and renamed, so a
+// crash never leaves a torn one; a snapshot that does not check is an error, not dropped: the
+// lines it holds are no longer in the journal.
+struct Snapshot {
+  std::uint64_t lines = 0;
+  std::string state;
+};
+std::string snapshot_path(const std::string& journal_path);
+// nullopt when there is none. Throws planner::FileError, and planner::InputError when it belongs
+// to another fleet file or does not check.
+std::optional<Snapshot> read_snapshot(const std::string& path, std::uint32_t fleet);
+void write_snapshot(const std::string& path, std::uint32_t fleet, const Snapshot& snapshot);
 
 }  // namespace fleetplan::dispatcher

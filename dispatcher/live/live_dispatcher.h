@@ -26,6 +26,11 @@
 #include "dispatcher/sim/simulator.h"
 #include "planner/errors.h"
 
+namespace boost::archive {
+class binary_oarchive;
+class binary_iarchive;
+}  // namespace boost::archive
+
 namespace fleetplan::dispatcher {
 
 namespace sim_detail {
@@ -131,6 +136,12 @@ class LiveDispatcher {
   std::vector<Command> take_commands();
   std::size_t compactions() const { return compactions_; }
   std::size_t tasks_compacted() const { return tasks_compacted_; }
+
+  // A snapshot of the session (session_snapshot.cc, docs/live.md "Durable state"), read over a
+  // dispatcher made from the same fleet and options. Not with a world (task source, replanner).
+  bool can_snapshot() const;
+  void save(boost::archive::binary_oarchive& archive);
+  void load(boost::archive::binary_iarchive& archive);
   // Ends the session: open bars are closed at now() and the run is reported as the simulator
   // reports one (events, Gantt segments, outcomes with reasons, metrics). No input after it.
   SimulationResult finish();

@@ -66,6 +66,12 @@ class LiveSession {
 
   LiveDispatcher& dispatcher() { return *dispatcher_; }
 
+  // The session's state as bytes, and read back over a session made from the same fleet file
+  // and options (session_snapshot.cc; DurableSession keeps it). Not with a world yet.
+  bool can_snapshot() const;
+  std::string save();
+  void load(const std::string& state);  // throws planner::InputError when it does not read
+
  private:
   void apply(const YamlField& root, std::vector<std::string>* out);
   void release(const YamlField& field, const PlaceBook& places, const std::function<void()>& advance);

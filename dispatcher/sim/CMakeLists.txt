@@ -17,6 +17,8 @@ add_library(fleetplan_sim
   temporal_demands.cc
   replans.cc
   compaction.cc
+  engine_snapshot.cc
 )
-target_link_libraries(fleetplan_sim PUBLIC fleetplan_policies fleetplan_model PRIVATE fleetplan_warnings)
+target_link_libraries(fleetplan_sim PUBLIC fleetplan_policies fleetplan_model Boost::serialization
+                      PRIVATE fleetplan_warnings)
 target_link_libraries(fleetplan_dispatcher INTERFACE fleetplan_sim)

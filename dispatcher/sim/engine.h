@@ -52,6 +52,11 @@
 #include "dispatcher/sim/simulator.h"
 #include "dispatcher/sim/temporal_demands.h"
 
+namespace boost::archive {
+class binary_oarchive;
+class binary_iarchive;
+}  // namespace boost::archive
+
 namespace fleetplan::dispatcher::sim_detail {
 
 // kOffer: a released task's actions go on offer after its planning latency.
@@ -136,6 +141,13 @@ class Engine {
     Renumbering numbers;
   };
   Compaction compact();
+
+  // Live mode (engine_snapshot.cc, docs/live.md "Durable state"): the whole run's state written,
+  // and read over an engine built from the same fleet file and options. Not for a run with a
+  // task source or a replanner (its world is kept outside the engine): can_snapshot() says.
+  bool can_snapshot() const;
+  void save(boost::archive::binary_oarchive& archive);
+  void load(boost::archive::binary_iarchive& archive);
   // The steps done and in flight (what a task source and a replanner see).
   RunProgress progress() const;
 
@@ -185,6 +197,8 @@ class Engine {
   void fold_task(int task, std::set<std::string>& failed);
   void fold_history(std::set<std::string>& failed);
   void renumber(const Renumbering& numbers);
+  template <class Archive>
+  void state(Archive& archive);  // engine_snapshot.cc
   bool is_emergency(int action) const;
   bool ready(int action) const {
     return actions_[action].preds_left == 0 && actions_[action].start_waits == 0 &&

@@ -43,6 +43,9 @@ class Faults {
   int first_bar() const;
   void bars_folded(int folded);
   void renumber(const Renumbering& numbers) { numbers.move_actions(partials_); }
+  // The snapshot of a live run (engine_snapshot.cc).
+  template <class Archive>
+  void serialize(Archive& archive, unsigned version);
 
  private:
   struct Partial {

@@ -78,6 +78,9 @@ class Offers {
   const std::vector<int>& open_reps() const { return open_reps_; }
   // Compaction (compaction.cc): the groups on offer under their new numbers.
   void renumber(const Renumbering& numbers) { numbers.actions_in(open_reps_); }
+  // The snapshot of a live run (engine_snapshot.cc).
+  template <class Archive>
+  void serialize(Archive& archive, unsigned version);
 
   // A round: the policy's answer to the problem built from the run's state now. `may_defer`:
   // the policy may keep an action on offer for later (RoundProblem::may_defer).

@@ -84,6 +84,9 @@ class TemporalDemands {
   // tasks stay); then everything under the new numbers.
   void pin_reserved(std::vector<char>& pinned) const;
   void renumber(const Renumbering& numbers);
+  // The snapshot of a live run (engine_snapshot.cc).
+  template <class Archive>
+  void serialize(Archive& archive, unsigned version);
 
  private:
   struct ActionDemands {

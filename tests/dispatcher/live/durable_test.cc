@@ -188,6 +188,121 @@ TEST(DurableSessionTest, ASeqMustBeAPositiveInteger) {
   EXPECT_DOUBLE_EQ(session.dispatcher().now(), 0);
 }
 
+// Snapshots: every `snapshot_after` lines the state goes to the snapshot and the journal starts
+// afresh; a session restarted from them is where it was, and goes on as the uninterrupted one.
+struct Generated {
+  bench::GeneratedSession session;
+  Fleet fleet() const { return read_fleet(session.fleet, "generated-fleet.yaml"); }
+  LiveOptions options() const {
+    LiveOptions options;
+    options.compact_after = 4;
+    return options;
+  }
+};
+
+Generated generated(std::uint64_t seed) {
+  bench::LiveSessionOptions options;
+  options.tasks = 120;
+  options.leave_probability = 0.1;
+  return {bench::generate_live_session(seed, options)};
+}
+
+// The replies from line `from` on, handled by `session`, then its summary.
+template <class Session>
+std::vector<std::string> rest_of(Session& session, const std::vector<std::string>& lines,
+                                 std::size_t from) {
+  std::vector<std::string> out;
+  for (std::size_t k = from; k < lines.size(); ++k) {
+    for (std::string& r : session.handle_line(lines[k])) out.push_back(std::move(r));
+  }
+  out.push_back(session.summary());
+  return out;
+}
+
+TEST(SnapshotTest, ARestartFromTheSnapshotAndTheLinesAfterItGoesOnAsTheUninterruptedSession) {
+  const Generated g = generated(5);
+  const std::vector<std::string>& lines = g.session.lines;
+  const std::string path = temp_path("snapshot.journal");
+  std::filesystem::remove(snapshot_path(path));
+  for (const std::size_t stop : {lines.size() / 3, 2 * lines.size() / 3}) {
+    SCOPED_TRACE("stopped after line " + std::to_string(stop));
+    std::filesystem::remove(path);
+    std::filesystem::remove(snapshot_path(path));
+    std::size_t snapshots = 0;
+    {
+      DurableSession first(g.fleet(), g.options(), path, g.session.fleet, /*snapshot_after=*/50);
+      for (std::size_t k = 0; k < stop; ++k) first.handle_line(lines[k]);
+      snapshots = first.snapshots();
+    }  // the process ends here, as if killed
+    EXPECT_GE(snapshots, stop / 50 - 1);
+    {
+      Journal journal(path, crc32(g.session.fleet));
+      EXPECT_LT(journal.records().size(), 50u);  // the lines since the last snapshot only
+      EXPECT_EQ(journal.base() + journal.records().size(), stop);
+    }
+    DurableSession second(g.fleet(), g.options(), path, g.session.fleet, 50);
+    const Json resumed = Json::parse(second.resume_lines()[0]);
+    EXPECT_EQ(resumed["lines"], stop);
+    EXPECT_EQ(resumed["seq"], stop);  // the generator numbers its lines 1, 2, ...
+    EXPECT_EQ(second.replayed(), stop);
+    LiveSession uninterrupted(g.fleet(), g.options());
+    for (std::size_t k = 0; k < stop; ++k) uninterrupted.handle_line(lines[k]);
+    EXPECT_EQ(resumed["next"], uninterrupted.lines_written() + 1);
+    EXPECT_EQ(rest_of(second, lines, stop), rest_of(uninterrupted, lines, stop));
+  }
+}
+
+// A crash after the snapshot was written and before the journal started afresh: the journal
+// still holds the lines the snapshot stands for, and they are not applied twice.
+TEST(SnapshotTest, AJournalOlderThanItsSnapshotHasTheLinesTheSnapshotHoldsSkipped) {
+  const Generated g = generated(6);
+  const std::vector<std::string>& lines = g.session.lines;
+  const std::string path = temp_path("older.journal");
+  std::filesystem::remove(snapshot_path(path));
+  const std::size_t stop = lines.size() / 2, snapshot_at = stop - 30;
+  {
+    DurableSession first(g.fleet(), g.options(), path, g.session.fleet, /*snapshot_after=*/0);
+    for (std::size_t k = 0; k < stop; ++k) first.handle_line(lines[k]);
+  }
+  {
+    LiveSession at(g.fleet(), g.options());
+    for (std::size_t k = 0; k < snapshot_at; ++k) at.handle_line(lines[k]);
+    write_snapshot(snapshot_path(path), crc32(g.session.fleet), Snapshot{snapshot_at, at.save()});
+  }
+  DurableSession second(g.fleet(), g.options(), path, g.session.fleet, 0);
+  EXPECT_EQ(Json::parse(second.resume_lines()[0])["lines"], stop);
+  LiveSession uninterrupted(g.fleet(), g.options());
+  for (std::size_t k = 0; k < stop; ++k) uninterrupted.handle_line(lines[k]);
+  EXPECT_EQ(rest_of(second, lines, stop), rest_of(uninterrupted, lines, stop));
+}
+
+TEST(SnapshotTest, ADamagedOrMissingSnapshotIsAnErrorNotAFreshStart) {
+  const Generated g = generated(7);
+  const std::string path = temp_path("damaged.journal");
+  std::filesystem::remove(snapshot_path(path));
+  {
+    DurableSession first(g.fleet(), g.options(), path, g.session.fleet, /*snapshot_after=*/20);
+    for (std::size_t k = 0; k < 100; ++k) first.handle_line(g.session.lines[k]);
+    ASSERT_GT(first.snapshots(), 0u);
+  }
+  std::string snapshot = read(snapshot_path(path));
+  snapshot[snapshot.size() / 2] ^= 0x20;
+  write(snapshot_path(path), snapshot);
+  try {
+    DurableSession again(g.fleet(), g.options(), path, g.session.fleet, 20);
+    ADD_FAILURE() << "a damaged snapshot was read";
+  } catch (const planner::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not check"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(snapshot_path(path));
+  try {
+    DurableSession again(g.fleet(), g.options(), path, g.session.fleet, 20);
+    ADD_FAILURE() << "a journal went on without its snapshot";
+  } catch (const planner::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is missing"), std::string::npos) << e.what();
+  }
+}
+
 // The crash test (bench_live runs it at benchmark size): 25 SIGKILLs over a session of 150
 // tasks with robots leaving, rejoining and failing actions.
 TEST(CrashTest, KilledAtRandomPointsTheServerAnswersAsTheUninterruptedOne) {
@@ -206,6 +321,8 @@ TEST(CrashTest, KilledAtRandomPointsTheServerAnswersAsTheUninterruptedOne) {
   EXPECT_EQ(outcome.extra, 0);
   EXPECT_TRUE(outcome.problems.empty()) << testing::PrintToString(outcome.problems);
   EXPECT_GT(outcome.replies, session.lines.size());
+  // The server compacted and wrote snapshots (CrashOptions): kills came around them too.
+  EXPECT_TRUE(std::filesystem::exists(dir / "state.journal.snapshot"));
 }
 
 }  // namespace
