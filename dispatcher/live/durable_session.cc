@@ -88,7 +88,7 @@ void DurableSession::handle_lines(const std::vector<std::string>& lines,
 
 void DurableSession::snapshot() {
   const auto t0 = std::chrono::steady_clock::now();
-  write_snapshot(snapshot_path_, fleet_, Snapshot{lines_, session_->save()});
+  write_snapshot(snapshot_path_, fleet_, lines_, [&](std::ostream& out) { session_->save(out); });
   journal_.restart(lines_);
   ++snapshots_;
   spdlog::debug("snapshot after line {} in {:.1f} ms", lines_,

@@ -125,29 +125,82 @@ Journal::~Journal() {
 
 namespace {
 
-// Writes `bytes` to `path` beside it (path.tmp), syncs, renames it over `path` and syncs the
-// directory: after a crash `path` is the old file or the new one, whole.
-void replace_file(const std::string& path, std::string_view bytes) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) io_error(tmp, "cannot create it");
-  write_all(fd, bytes, tmp);
-  if (::fsync(fd) != 0) io_error(tmp, "cannot sync it");
-  ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) io_error(path, "cannot rename it");
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const int dir_fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir_fd < 0) io_error(path, "cannot open its directory");
-  if (::fsync(dir_fd) != 0) io_error(path, "cannot sync its directory");
-  ::close(dir_fd);
-}
+// A file written beside `path` (path.tmp) and renamed over it once complete and synced, with the
+// directory synced too: after a crash `path` is the old file or the new one, whole.
+class FileBeside : public std::streambuf {
+ public:
+  explicit FileBeside(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) io_error(tmp_, "cannot create it");
+    setp(buffer_, buffer_ + sizeof buffer_);
+  }
+  ~FileBeside() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileBeside(const FileBeside&) = delete;
+  FileBeside& operator=(const FileBeside&) = delete;
+
+  // What went through the stream since the last call: bytes and checksum.
+  std::uint64_t counted() const { return counted_; }
+  std::uint32_t checksum() const { return crc_.checksum(); }
+  void count_from_here() {
+    flush();
+    counted_ = 0;
+    crc_.reset();
+  }
+  void commit() {
+    flush();
+    if (::fsync(fd_) != 0) io_error(tmp_, "cannot sync it");
+    ::close(fd_);
+    fd_ = -1;
+    if (::rename(tmp_.c_str(), path_.c_str()) != 0) io_error(path_, "cannot rename it");
+    const std::string dir = std::filesystem::path(path_).parent_path().string();
+    const int dir_fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd < 0) io_error(path_, "cannot open its directory");
+    if (::fsync(dir_fd) != 0) io_error(path_, "cannot sync its directory");
+    ::close(dir_fd);
+  }
+
+ protected:
+  int overflow(int c) override {
+    flush();
+    if (c != traits_type::eof()) {
+      *pptr() = static_cast<char>(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    flush();
+    return 0;
+  }
+
+ private:
+  void flush() {
+    const std::string_view bytes(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+    crc_.process_bytes(bytes.data(), bytes.size());
+    counted_ += bytes.size();
+    write_all(fd_, bytes, tmp_);
+    setp(buffer_, buffer_ + sizeof buffer_);
+  }
+
+  std::string path_, tmp_;
+  int fd_ = -1;
+  char buffer_[1 << 16];
+  boost::crc_32_type crc_;
+  std::uint64_t counted_ = 0;
+};
 
 constexpr std::string_view kSnapshotMagic = "fleetplan-snapshot 1 ";
 
 }  // namespace
 
 void Journal::restart(std::uint64_t base) {
-  replace_file(path_, fmt::format("{}{:08x} {}\n", kMagic, fleet_, base));
+  {
+    FileBeside file(path_);
+    std::ostream(&file) << fmt::format("{}{:08x} {}\n", kMagic, fleet_, base);
+    file.commit();
+  }
   ::close(fd_);
   fd_ = ::open(path_.c_str(), O_RDWR | O_CLOEXEC);
   if (fd_ < 0) io_error(path_, "cannot open it");
@@ -163,7 +216,7 @@ std::optional<Snapshot> read_snapshot(const std::string& path, std::uint32_t fle
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0 && errno == ENOENT) return std::nullopt;
   if (fd < 0) io_error(path, "cannot open it");
-  const std::string text = read_all(fd, path);
+  std::string text = read_all(fd, path);
   ::close(fd);
   const auto bad = [&](const std::string& why) {
     return planner::InputError({path, 1, 1, ""}, "the snapshot '" + path + "' " + why);
@@ -171,31 +224,46 @@ std::optional<Snapshot> read_snapshot(const std::string& path, std::uint32_t fle
   if (text.compare(0, kSnapshotMagic.size(), kSnapshotMagic) != 0) {
     throw bad("is not a fleetplan snapshot");
   }
-  std::istringstream header(text.substr(kSnapshotMagic.size(), text.find('\n')));
+  const std::size_t header_end = text.find('\n');
+  std::istringstream header(text.substr(kSnapshotMagic.size(), header_end));
   std::string fleet_hex;
   Snapshot snapshot;
-  std::size_t bytes = 0;
-  std::string crc_hex;
-  header >> fleet_hex >> snapshot.lines >> bytes >> crc_hex;
-  const std::size_t start = text.find('\n') + 1;
-  if (!header || start == 0) throw bad("has a damaged header");
+  header >> fleet_hex >> snapshot.lines;
+  if (!header || header_end == std::string::npos) throw bad("has a damaged header");
   if (fleet_hex != fmt::format("{:08x}", fleet)) {
     throw bad("was written for another fleet file: serve the file it was made with");
   }
-  snapshot.state = text.substr(start);
-  if (snapshot.state.size() != bytes || fmt::format("{:08x}", crc32(snapshot.state)) != crc_hex) {
+  const std::size_t trailer = text.rfind("\nend ");
+  std::istringstream end(trailer == std::string::npos ? std::string() : text.substr(trailer + 5));
+  std::uint64_t bytes = 0;
+  std::string crc_hex;
+  end >> bytes >> crc_hex;
+  const std::size_t start = header_end + 1;
+  if (!end || trailer < start || trailer - start != bytes ||
+      fmt::format("{:08x}", crc32(std::string_view(text).substr(start, bytes))) != crc_hex) {
     throw bad(
         "does not check (damaged on disk?): its lines are no longer in the journal, so "
         "the state cannot be restored");
   }
+  text.resize(trailer);
+  text.erase(0, start);
+  snapshot.state = std::move(text);
   return snapshot;
 }
 
-void write_snapshot(const std::string& path, std::uint32_t fleet, const Snapshot& snapshot) {
-  std::string text = fmt::format("{}{:08x} {} {} {:08x}\n", kSnapshotMagic, fleet, snapshot.lines,
-                                 snapshot.state.size(), crc32(snapshot.state));
-  text += snapshot.state;
-  replace_file(path, text);
+void write_snapshot(const std::string& path, std::uint32_t fleet, std::uint64_t lines,
+                    const std::function<void(std::ostream&)>& write_state) {
+  FileBeside file(path);
+  std::ostream out(&file);
+  out << fmt::format("{}{:08x} {}\n", kSnapshotMagic, fleet, lines) << std::flush;
+  file.count_from_here();
+  write_state(out);
+  out.flush();
+  const std::uint64_t bytes = file.counted();
+  const std::uint32_t crc = file.checksum();
+  out << fmt::format("\nend {} {:08x}\n", bytes, crc) << std::flush;
+  if (!out) io_error(path, "cannot write it");
+  file.commit();
 }
 
 void Journal::append(const std::vector<std::string>& payloads) {

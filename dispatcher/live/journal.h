@@ -12,7 +12,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,8 +58,9 @@ class Journal {
 };
 
 // The snapshot beside a journal (docs/live.md, "Durable state"): "<journal>.snapshot", a header
-// line "fleetplan-snapshot 1 <fleet> <lines> <bytes> <crc32>\n" and the session's state after
-// its first `lines` lines (`bytes` of it, with its checksum). Written beside and renamed, so a
+// line "fleetplan-snapshot 1 <fleet> <lines>\n", the session's state after its first `lines`
+// lines, and a trailer "\nend <bytes> <crc32>\n" (the state's size and checksum: it is streamed
+// to the file as it is written, never held whole in memory). Written beside and renamed, so a
 // crash never leaves a torn one; a snapshot that does not check is an error, not dropped: the
 // lines it holds are no longer in the journal.
 struct Snapshot {
@@ -68,6 +71,8 @@ std::string snapshot_path(const std::string& journal_path);
 // nullopt when there is none. Throws planner::FileError, and planner::InputError when it belongs
 // to another fleet file or does not check.
 std::optional<Snapshot> read_snapshot(const std::string& path, std::uint32_t fleet);
-void write_snapshot(const std::string& path, std::uint32_t fleet, const Snapshot& snapshot);
+// `write_state` writes the state of the first `lines` lines to the stream it is given.
+void write_snapshot(const std::string& path, std::uint32_t fleet, std::uint64_t lines,
+                    const std::function<void(std::ostream&)>& write_state);
 
 }  // namespace fleetplan::dispatcher

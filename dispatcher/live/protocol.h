@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,7 +70,7 @@ class LiveSession {
   // The session's state as bytes, and read back over a session made from the same fleet file
   // and options (session_snapshot.cc; DurableSession keeps it). Not with a world yet.
   bool can_snapshot() const;
-  std::string save();
+  void save(std::ostream& out);
   void load(const std::string& state);  // throws planner::InputError when it does not read
 
  private:

@@ -37,14 +37,10 @@ bool LiveSession::can_snapshot() const {
   return !planner_ && !ended_ && dispatcher_->can_snapshot();
 }
 
-std::string LiveSession::save() {
-  std::ostringstream bytes;
-  {
-    boost::archive::binary_oarchive archive(bytes);
-    archive << line_number_ << last_seq_ << written_;
-    dispatcher_->save(archive);
-  }
-  return bytes.str();
+void LiveSession::save(std::ostream& out) {
+  boost::archive::binary_oarchive archive(out);
+  archive << line_number_ << last_seq_ << written_;
+  dispatcher_->save(archive);
 }
 
 void LiveSession::load(const std::string& state) {

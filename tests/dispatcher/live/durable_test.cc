@@ -267,7 +267,8 @@ TEST(SnapshotTest, AJournalOlderThanItsSnapshotHasTheLinesTheSnapshotHoldsSkippe
   {
     LiveSession at(g.fleet(), g.options());
     for (std::size_t k = 0; k < snapshot_at; ++k) at.handle_line(lines[k]);
-    write_snapshot(snapshot_path(path), crc32(g.session.fleet), Snapshot{snapshot_at, at.save()});
+    write_snapshot(snapshot_path(path), crc32(g.session.fleet), snapshot_at,
+                   [&](std::ostream& out) { at.save(out); });
   }
   DurableSession second(g.fleet(), g.options(), path, g.session.fleet, 0);
   EXPECT_EQ(Json::parse(second.resume_lines()[0])["lines"], stop);
