@@ -247,10 +247,12 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
     return out;
   }
   try {
-    const YamlField root(
-        std::make_shared<const ScenarioSource>(fmt::format("stdin:{}", line_number_), line),
-        yaml_of(parsed), "");
-    apply(root, &out);
+    if (!apply_position(parsed)) {
+      const YamlField root(
+          std::make_shared<const ScenarioSource>(fmt::format("stdin:{}", line_number_), line),
+          yaml_of(parsed), "");
+      apply(root, &out);
+    }
   } catch (const LiveError& e) {
     out.clear();
     out.push_back(error_reply(e.field(),
@@ -271,6 +273,42 @@ std::vector<std::string> LiveSession::handle_line(std::string_view line) {
   for (const Command& c : dispatcher_->take_commands()) out.push_back(dump_line(command_json(c)));
   for (std::string& o : out) o = number(std::move(o));
   return out;
+}
+
+// Most lines of a busy fleet are positions: one of the plain shape - a robot's name, [x, y] as two
+// numbers, no road map - is applied from the parsed line itself, as apply() would apply it (the
+// same checks, the same order: the clock first, then the robot); any other shape goes through
+// apply(), which reads it the same or says what is wrong. False: not applied.
+bool LiveSession::apply_position(const Json& parsed) {
+  const auto event = parsed.find("event");
+  if (event == parsed.end() || !event->is_string() ||
+      event->get_ref<const std::string&>() != "position" || map_.is_road_map()) {
+    return false;
+  }
+  const auto plain_number = [](const Json& j) {
+    if (!j.is_number()) return false;
+    const double v = j.get<double>();
+    return std::isfinite(v) && std::abs(v) <= YamlField::kMaxMagnitude;
+  };
+  for (const auto& [key, value] : parsed.items()) {
+    if (key != "event" && key != "time" && key != "seq" && key != "robot" && key != "position") {
+      return false;
+    }
+    if (key == "time" && !plain_number(value)) return false;
+  }
+  const auto robot = parsed.find("robot");
+  const auto position = parsed.find("position");
+  if (robot == parsed.end() || !robot->is_string() || position == parsed.end() ||
+      !position->is_array() || position->size() != 2 || !plain_number((*position)[0]) ||
+      !plain_number((*position)[1])) {
+    return false;
+  }
+  const Point point{(*position)[0].get<double>(), (*position)[1].get<double>()};
+  if (const auto time = parsed.find("time"); time != parsed.end()) {
+    dispatcher_->advance_to(time->get<double>());
+  }
+  dispatcher_->position(robot->get_ref<const std::string&>(), point);
+  return true;
 }
 
 void LiveSession::apply(const YamlField& root, std::vector<std::string>* out) {

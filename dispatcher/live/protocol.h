@@ -75,6 +75,7 @@ class LiveSession {
 
  private:
   void apply(const YamlField& root, std::vector<std::string>* out);
+  bool apply_position(const nlohmann::ordered_json& parsed);  // the common case, without apply()
   void release(const YamlField& field, const PlaceBook& places, const std::function<void()>& advance);
   // The facts of `field` (a list of ground atoms), each checked against the world.
   std::vector<planner::GroundAtom> facts_of(const YamlField& field) const;

@@ -49,6 +49,42 @@ TEST_F(ProtocolTest, ATaskWithNamedPlacesIsAssignedAndDriven) {
   EXPECT_EQ(summary["tasks_done"], 1);
 }
 
+// A position of the plain shape is applied from the parsed line (the common case, fast); every
+// other shape the general way - the same checks either way, in the same order.
+TEST_F(ProtocolTest, PositionsOfEveryShapeAreReadAlike) {
+  EXPECT_TRUE(session.handle_line(R"({"event":"position","time":1,"robot":"tb","position":[3,4]})")
+                  .empty());
+  EXPECT_TRUE(
+      session.handle_line(R"({"event":"position","robot":"tb","position":[3,"4"]})").empty());
+  EXPECT_TRUE(
+      session.handle_line(R"({"event":"position","robot":"tb","position":"shelf"})").empty());
+  EXPECT_DOUBLE_EQ(session.dispatcher().now(), 1.0);
+  struct Case {
+    const char* line;
+    const char* field;
+  };
+  const Case cases[] = {
+      {R"({"event":"position","time":2,"robot":"ghost","position":[1,1]})", "robot"},
+      {R"({"event":"position","time":0.5,"robot":"tb","position":[1,1]})", "time"},
+      {R"({"event":"position","time":"3","robot":"tb","position":[1,1],"speed":2})", "speed"},
+      {R"({"event":"position","robot":"tb","position":[1,2,3]})", "position"},
+      {R"({"event":"position","robot":"tb","position":[2e12,1]})", "position[0]"},
+      {R"({"event":"position","robot":"tb"})", "position"},
+  };
+  for (const Case& c : cases) {
+    const auto reply = single(session.handle_line(c.line));
+    EXPECT_EQ(reply["command"], "error") << c.line;
+    EXPECT_EQ(reply["field"], c.field) << c.line << " -> " << reply.dump();
+  }
+  // An unknown robot's position fails after the clock moved on (as every event: time first).
+  EXPECT_DOUBLE_EQ(session.dispatcher().now(), 2.0);
+  // The position counts: a task's trip is measured from it (3, 4 away from the dock: shelf).
+  const auto out = session.handle_line(
+      R"({"event":"task","time":2,"task":{"id":"t","actions":[{"capability":"move","at":"shelf","duration":1}]}})");
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(nlohmann::json::parse(out[1])["command"], "start");  // already there: no goto
+}
+
 TEST_F(ProtocolTest, BadLinesGetAnErrorNamingTheFieldAndTheSessionGoesOn) {
   struct Case {
     const char* line;
