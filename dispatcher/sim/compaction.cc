@@ -108,25 +108,7 @@ void Engine::fold_history(std::set<std::string>& failed) {
       folded.down.push_back(std::move(segment));  // clipped at the makespan at the end
       continue;
     }
-    RobotMetrics& robot = folded.robots[it->second];
-    const double length = segment.end - segment.start;
-    switch (segment.kind) {
-      case SegmentKind::kTravel:
-        robot.travel += length;
-        break;
-      case SegmentKind::kWait:
-        robot.wait += length;
-        break;
-      case SegmentKind::kExecute:
-        robot.busy += length;
-        break;
-      case SegmentKind::kAborted:
-        robot.busy += length;
-        folded.lost_work += length;
-        break;
-      case SegmentKind::kDown:
-        break;
-    }
+    add_bar(segment, folded.robots[it->second], folded.lost_work);
   }
   result_.segments.erase(result_.segments.begin(),
                          result_.segments.begin() + static_cast<std::ptrdiff_t>(end));

@@ -10,6 +10,27 @@
 
 namespace fleetplan::dispatcher {
 
+void add_bar(const Segment& segment, RobotMetrics& robot, double& lost_work) {
+  const double length = segment.end - segment.start;
+  switch (segment.kind) {
+    case SegmentKind::kTravel:
+      robot.travel += length;
+      break;
+    case SegmentKind::kWait:
+      robot.wait += length;
+      break;
+    case SegmentKind::kExecute:
+      robot.busy += length;
+      break;
+    case SegmentKind::kAborted:  // the robot was busy; the work was lost to a fault
+      robot.busy += length;
+      lost_work += length;
+      break;
+    case SegmentKind::kDown:
+      break;
+  }
+}
+
 Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result) {
   Metrics metrics;
   const CompactedRun& before = result.compacted;
@@ -27,26 +48,7 @@ Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result
   metrics.actions_not_done = before.actions_not_done;
   for (const Segment& segment : result.segments) {
     auto it = index.find(segment.robot);
-    if (it == index.end()) continue;
-    RobotMetrics& robot = metrics.robots[it->second];
-    const double length = segment.end - segment.start;
-    switch (segment.kind) {
-      case SegmentKind::kTravel:
-        robot.travel += length;
-        break;
-      case SegmentKind::kWait:
-        robot.wait += length;
-        break;
-      case SegmentKind::kExecute:
-        robot.busy += length;
-        break;
-      case SegmentKind::kAborted:  // the robot was busy; the work was lost to a fault
-        robot.busy += length;
-        metrics.lost_work += length;
-        break;
-      case SegmentKind::kDown:  // counted below, within the makespan
-        break;
-    }
+    if (it != index.end()) add_bar(segment, metrics.robots[it->second], metrics.lost_work);
   }
   for (const ActionOutcome& action : result.actions) {
     if (action.done) {

@@ -108,6 +108,9 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
 
 // The metrics of result.h from a run's segments and outcomes (simulate() fills them already).
 Metrics compute_metrics(const Scenario& scenario, const SimulationResult& result);
+// One bar's time into its robot's figures (a kAborted bar is busy time and lost work; a kDown
+// bar is not counted here: it is clipped at the makespan, known only at the end).
+void add_bar(const Segment& segment, RobotMetrics& robot, double& lost_work);
 
 // Invariant violations (empty = none): no action held by two robots, no robot doing two
 // actions at once, dependencies respected, binding groups on one robot, every action of every
