@@ -3,6 +3,7 @@
 // those of the session without compaction - while the tasks the run keeps stay few.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -86,6 +87,92 @@ TEST(CompactionTest, EveryPolicyAnswersAsWithoutIt) {
     expect_same(replay(session, 0, policy), compacted);
     EXPECT_EQ(session.replies.back(), compacted.replies.back());
   }
+}
+
+// A fleet file with tasks released over time and robots failing and recovering mid-action (their
+// partly done work kept for them): a small bridge drives the session without compaction, and the
+// lines it sent are replayed with compaction after every finished task.
+TEST(CompactionTest, PartlyDoneWorkKeptThroughFaultsCountsAsWithoutIt) {
+  const std::string fleet = R"(
+robots:
+  - {name: a, capabilities: {move: 1}, position: [0, 0], speed: 2}
+  - {name: b, capabilities: {move: 1}, position: [5, 5], speed: 1}
+  - {name: c, capabilities: {move: 1, lift: 1}, position: [9, 0], speed: 1}
+tasks:
+  - {id: f1, release: 0.5, actions: [{name: go, capability: move, at: [4, 4], duration: 6}]}
+  - {id: f2, release: 1, actions: [{name: go, capability: lift, at: [2, 8], duration: 5}]}
+events:
+  - {time: 5, robot: b, kind: fail, reason: lidar fault}
+  - {time: 7, robot: b, kind: recover}
+  - {time: 12, robot: c, kind: fail}
+  - {time: 20, robot: c, kind: recover}
+  - {time: 30, robot: a, kind: fail}
+  - {time: 33, robot: a, kind: recover}
+)";
+  using Json = nlohmann::json;
+  std::vector<std::string> lines;
+  {
+    LiveSession driver(read_fleet(fleet, "faults.yaml"), LiveOptions{});
+    std::multimap<double, Json> pending;  // the bridge's reports to come, by time
+    const auto send = [&](Json event) {
+      lines.push_back(event.dump());
+      for (const std::string& reply : driver.handle_line(lines.back())) {
+        const Json c = Json::parse(reply);
+        const std::string command = c.value("command", "");
+        const double time = c.value("time", 0.0);
+        if (command == "goto") {
+          pending.emplace(time + 1.5, Json{{"event", "arrived"}, {"robot", c["robot"]}});
+        } else if (command == "start" || command == "resume") {
+          pending.emplace(time + c.value("remaining", c.value("duration", 1.0)),
+                          Json{{"event", "finished"}, {"robot", c["robot"]}});
+        }
+      }
+    };
+    int next = 0;
+    for (double t = 0.25; t < 60; t += 0.25) {
+      if (next < 24 && t >= 2 * next) {
+        send(Json{{"event", "task"},
+                  {"time", t},
+                  {"task",
+                   {{"id", "t" + std::to_string(next)},
+                    {"actions",
+                     {{{"name", "go"},
+                       {"capability", next % 3 ? "move" : "lift"},
+                       {"at", {next % 7, (3 * next) % 8}},
+                       {"duration", 1 + next % 4}}}}}}});
+        ++next;
+      }
+      while (!pending.empty() && pending.begin()->first <= t) {
+        Json report = pending.begin()->second;
+        report["time"] = t;
+        pending.erase(pending.begin());
+        send(report);  // a report the server no longer expects gets an error: so be it
+      }
+      send(Json{{"event", "tick"}, {"time", t}});
+    }
+  }
+  bench::GeneratedSession session;
+  session.fleet = fleet;
+  session.lines = lines;
+  const Replayed plain = replay(session, 0);
+  const Replayed compacted = replay(session, 1);
+  EXPECT_GT(compacted.compacted, 15u);
+  const Json summary = Json::parse(plain.replies.back());
+  EXPECT_GT(summary["tasks_done"].get<int>(), 20);
+  // A fault came mid-action: robot b's work on f1 was given back (kept for b while it was out)
+  // and robot a started f1 afresh - b's bar became lost work, and the bars after it could be
+  // folded only then.
+  int cancelled = 0, restarted = 0;
+  for (const std::string& reply : plain.replies) {
+    const Json r = Json::parse(reply);
+    if (r.value("task", "") != "f1") continue;
+    cancelled += r.value("command", "") == "cancel" && r.value("robot", "") == "b" &&
+                 r.value("reason", "") == "lidar fault";
+    restarted += r.value("command", "") == "start" && r.value("robot", "") == "a";
+  }
+  EXPECT_EQ(cancelled, 1);
+  EXPECT_EQ(restarted, 1);
+  expect_same(plain, compacted);
 }
 
 Task one_step(const std::string& id, double x) {
