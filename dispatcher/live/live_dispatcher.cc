@@ -46,6 +46,7 @@ LiveDispatcher::LiveDispatcher(const Scenario& fleet, const LiveOptions& options
   sim.task_source = options.task_source;
   sim.replan = options.replan;
   compact_after_ = options.compact_after;
+  remembered_ids_ = options.remembered_ids;
   engine_ = std::make_unique<sim_detail::Engine>(fleet, sim, /*external_execution=*/true);
   engine_->advance_to(0);  // tasks of the fleet file released at minute 0
 }
@@ -285,7 +286,13 @@ void LiveDispatcher::compact() {
   finished_since_compaction_ = 0;
   ++compactions_;
   tasks_compacted_ += done.removed.size();
-  for (const std::string& id : done.removed) task_of_id_[id] = kCompacted;
+  for (const std::string& id : done.removed) {
+    task_of_id_[id] = kCompacted;
+    compacted_ids_.push_back(id);
+  }
+  for (; compacted_ids_.size() > remembered_ids_; compacted_ids_.pop_front()) {
+    task_of_id_.erase(compacted_ids_.front());  // still kCompacted: its id was refused since
+  }
   const Scenario& s = scenario();
   for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) task_of_id_[s.tasks[t].id] = t;
   tasks_indexed_ = s.tasks.size();

@@ -16,6 +16,7 @@
 // applies the whole input or throws LiveError and changes nothing.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -91,6 +92,10 @@ struct LiveOptions {
   // outcomes since, and metrics over the whole session. 0: never (`fleetplan serve` compacts
   // after 256; a session with a world never compacts yet).
   std::size_t compact_after = 0;
+  // The ids of the last this many compacted tasks are still refused for a new task (a bridge
+  // that reuses one by mistake is told); older ones may be used again - remembering every id of a
+  // session left running for months would let its memory grow.
+  std::size_t remembered_ids = 10000;
 };
 
 class LiveDispatcher {
@@ -160,9 +165,12 @@ class LiveDispatcher {
   bool finished_ = false;
   void compact();
 
-  // The first of a name; a task that left in a compaction stays, as kCompacted.
+  // The first of a name; a task that left in a compaction stays, as kCompacted, while it is one of
+  // the last LiveOptions::remembered_ids that left (compacted_ids_, oldest first).
   static constexpr int kCompacted = -2;
   mutable std::unordered_map<std::string, int> robot_of_name_, task_of_id_;
+  std::deque<std::string> compacted_ids_;
+  std::size_t remembered_ids_ = 0;
   mutable std::size_t robots_indexed_ = 0, tasks_indexed_ = 0;
   std::size_t compact_after_ = 0;
   std::size_t finished_since_compaction_ = 0;  // tasks done or failed, actions unassignable

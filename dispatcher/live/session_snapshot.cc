@@ -3,6 +3,7 @@
 #include <boost/archive/archive_exception.hpp>
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/deque.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/unordered_map.hpp>
 #include <sstream>
@@ -19,14 +20,14 @@ bool LiveDispatcher::can_snapshot() const {
 
 void LiveDispatcher::save(boost::archive::binary_oarchive& archive) {
   index_names();
-  archive << next_event_ << task_of_id_ << finished_since_compaction_ << compactions_
-          << tasks_compacted_;
+  archive << next_event_ << task_of_id_ << compacted_ids_ << finished_since_compaction_
+          << compactions_ << tasks_compacted_;
   engine_->save(archive);
 }
 
 void LiveDispatcher::load(boost::archive::binary_iarchive& archive) {
-  archive >> next_event_ >> task_of_id_ >> finished_since_compaction_ >> compactions_ >>
-      tasks_compacted_;
+  archive >> next_event_ >> task_of_id_ >> compacted_ids_ >> finished_since_compaction_ >>
+      compactions_ >> tasks_compacted_;
   engine_->load(archive);
   tasks_indexed_ = scenario().tasks.size();  // task_of_id_ has them
   robot_of_name_.clear();                    // the robots that joined are indexed again

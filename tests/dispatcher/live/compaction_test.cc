@@ -220,5 +220,33 @@ TEST(CompactionTest, ATaskThatLeftKeepsItsIdAndItsFigures) {
   EXPECT_LT(result.tasks.size(), 4u);  // the outcomes listed are those not compacted
 }
 
+TEST(CompactionTest, OnlyTheLastIdsThatLeftAreRemembered) {
+  Scenario fleet;
+  Robot robot;
+  robot.name = "r1";
+  robot.capabilities = {{"move", 1.0}};
+  fleet.robots.push_back(robot);
+  LiveOptions options;
+  options.compact_after = 1;
+  options.remembered_ids = 2;
+  LiveDispatcher live(fleet, options);
+  const auto run = [&](const std::string& id) {
+    live.release_task(one_step(id, live.now() + 1));
+    live.take_commands();
+    live.arrived("r1");
+    live.take_commands();
+    live.advance_to(live.now() + 1);
+    live.finished("r1");
+    live.take_commands();
+  };
+  for (const char* id : {"a", "b", "c", "d"}) run(id);
+  EXPECT_EQ(live.tasks_compacted(), 4u);
+  EXPECT_FALSE(live.has_task("a"));  // forgotten: it may be used again
+  EXPECT_TRUE(live.has_task("d"));
+  EXPECT_THROW(live.release_task(one_step("d", 1)), LiveError);
+  run("a");
+  EXPECT_EQ(live.finish().metrics.tasks_done, 5);
+}
+
 }  // namespace
 }  // namespace fleetplan::dispatcher
