@@ -187,29 +187,36 @@ Task one_step(const std::string& id, double x) {
   return task;
 }
 
-TEST(CompactionTest, ATaskThatLeftKeepsItsIdAndItsFigures) {
+// One robot that can move; with compaction after every finished task.
+Scenario one_robot() {
   Scenario fleet;
   Robot robot;
   robot.name = "r1";
   robot.capabilities = {{"move", 1.0}};
   fleet.robots.push_back(robot);
+  return fleet;
+}
+
+// A one-step task released, driven to its end by r1 (compacted when done).
+void serve_one(LiveDispatcher& live, const std::string& id) {
+  live.release_task(one_step(id, live.now() + 1));
+  live.take_commands();
+  live.arrived("r1");
+  live.take_commands();
+  live.advance_to(live.now() + 1);
+  live.finished("r1");
+  live.take_commands();
+}
+
+TEST(CompactionTest, ATaskThatLeftKeepsItsIdAndItsFigures) {
   LiveOptions options;
   options.compact_after = 1;
-  LiveDispatcher live(fleet, options);
-  for (int k = 0; k < 4; ++k) {
-    const std::string id = "t" + std::to_string(k);
-    live.release_task(one_step(id, k + 1));
-    live.take_commands();
-    live.arrived("r1");
-    live.take_commands();
-    live.advance_to(live.now() + 1);
-    live.finished("r1");
-    live.take_commands();  // done: compacted here
-  }
+  LiveDispatcher live(one_robot(), options);
+  for (const char* id : {"t0", "t1", "t2", "t3"}) serve_one(live, id);
   EXPECT_GT(live.tasks_compacted(), 0u);
   EXPECT_LT(live.scenario().tasks.size(), 4u);
   EXPECT_TRUE(live.has_task("t0"));
-  EXPECT_THROW(live.release_task(one_step("t0", 1)), LiveError);  // an id is never reused
+  EXPECT_THROW(live.release_task(one_step("t0", 1)), LiveError);  // refused: one of the last ids
   const SimulationResult result = live.finish();
   EXPECT_EQ(result.metrics.tasks_total, 4);
   EXPECT_EQ(result.metrics.tasks_done, 4);
@@ -221,30 +228,16 @@ TEST(CompactionTest, ATaskThatLeftKeepsItsIdAndItsFigures) {
 }
 
 TEST(CompactionTest, OnlyTheLastIdsThatLeftAreRemembered) {
-  Scenario fleet;
-  Robot robot;
-  robot.name = "r1";
-  robot.capabilities = {{"move", 1.0}};
-  fleet.robots.push_back(robot);
   LiveOptions options;
   options.compact_after = 1;
   options.remembered_ids = 2;
-  LiveDispatcher live(fleet, options);
-  const auto run = [&](const std::string& id) {
-    live.release_task(one_step(id, live.now() + 1));
-    live.take_commands();
-    live.arrived("r1");
-    live.take_commands();
-    live.advance_to(live.now() + 1);
-    live.finished("r1");
-    live.take_commands();
-  };
-  for (const char* id : {"a", "b", "c", "d"}) run(id);
+  LiveDispatcher live(one_robot(), options);
+  for (const char* id : {"a", "b", "c", "d"}) serve_one(live, id);
   EXPECT_EQ(live.tasks_compacted(), 4u);
   EXPECT_FALSE(live.has_task("a"));  // forgotten: it may be used again
   EXPECT_TRUE(live.has_task("d"));
   EXPECT_THROW(live.release_task(one_step("d", 1)), LiveError);
-  run("a");
+  serve_one(live, "a");
   EXPECT_EQ(live.finish().metrics.tasks_done, 5);
 }
 
