@@ -281,12 +281,12 @@ std::vector<Command> LiveDispatcher::take_commands() {
 // Every event has been read: the engine lets the finished tasks go and numbers the others anew.
 void LiveDispatcher::compact() {
   index_names();
-  const sim_detail::Engine::Compaction done = engine_->compact();
+  const std::vector<std::string> removed = engine_->compact();
   next_event_ = 0;  // the events went too
   finished_since_compaction_ = 0;
   ++compactions_;
-  tasks_compacted_ += done.removed.size();
-  for (const std::string& id : done.removed) {
+  tasks_compacted_ += removed.size();
+  for (const std::string& id : removed) {
     task_of_id_[id] = kCompacted;
     compacted_ids_.push_back(id);
   }

@@ -116,10 +116,10 @@ void Engine::fold_history(std::set<std::string>& failed) {
   faults_.bars_folded(static_cast<int>(end));
 }
 
-Engine::Compaction Engine::compact() {
-  Compaction out;
+std::vector<std::string> Engine::compact() {
+  std::vector<std::string> removed;
   // A world (task source, replanner) keeps the steps by their numbers (RunProgress).
-  if (options_.task_source || options_.replan || !replanned_graphs_.empty()) return out;
+  if (options_.task_source || options_.replan || !replanned_graphs_.empty()) return removed;
   const int task_count = static_cast<int>(tasks_.size());
   const int action_count = static_cast<int>(actions_.size());
 
@@ -148,30 +148,26 @@ Engine::Compaction Engine::compact() {
   }
   fold_history(failed);  // before the tasks: their failures are among the events
 
-  Renumbering& numbers = out.numbers;
+  Renumbering numbers;
   numbers.task.assign(task_count, -1);
   numbers.action.assign(action_count, -1);
   int next_task = 0;
   for (int t = 0; t < task_count; ++t) {
     if (!queued[t] && removable(t, pinned)) {
       fold_task(t, failed);
-      out.removed.push_back(scenario_.tasks[t].id);
+      removed.push_back(scenario_.tasks[t].id);
     } else {
       numbers.task[t] = next_task++;
     }
   }
   folded.failed_tasks.assign(failed.begin(), failed.end());
-  if (out.removed.empty()) {
-    for (int t = 0; t < task_count; ++t) numbers.task[t] = t;
-    for (int id = 0; id < action_count; ++id) numbers.action[id] = id;
-    return out;
-  }
+  if (removed.empty()) return removed;
   int next_action = 0;
   for (int id = 0; id < action_count; ++id) {
     if (numbers.task[actions_[id].task] >= 0) numbers.action[id] = next_action++;
   }
   renumber(numbers);
-  return out;
+  return removed;
 }
 
 // Every task and action number the engine and its parts keep, renumbered; what left is dropped.

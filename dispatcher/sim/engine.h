@@ -136,11 +136,7 @@ class Engine {
   // result's CompactedRun. Call it when every event so far has been read: the events go too.
   // Returns the ids of the tasks that left (none without compaction: a run with a task source
   // or a replanner keeps a world that counts on every step's number).
-  struct Compaction {
-    std::vector<std::string> removed;  // ids of the tasks that left
-    Renumbering numbers;
-  };
-  Compaction compact();
+  std::vector<std::string> compact();
 
   // Live mode (engine_snapshot.cc, docs/live.md "Durable state"): the whole run's state written,
   // and read over an engine built from the same fleet file and options. Not for a run with a
