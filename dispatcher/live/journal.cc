@@ -225,7 +225,10 @@ std::optional<Snapshot> read_snapshot(const std::string& path, std::uint32_t fle
     throw bad("is not a fleetplan snapshot");
   }
   const std::size_t header_end = text.find('\n');
-  std::istringstream header(text.substr(kSnapshotMagic.size(), header_end));
+  std::istringstream header(
+      header_end == std::string::npos
+          ? std::string()
+          : text.substr(kSnapshotMagic.size(), header_end - kSnapshotMagic.size()));
   std::string fleet_hex;
   Snapshot snapshot;
   header >> fleet_hex >> snapshot.lines;

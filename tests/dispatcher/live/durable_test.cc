@@ -287,6 +287,16 @@ TEST(SnapshotTest, ADamagedOrMissingSnapshotIsAnErrorNotAFreshStart) {
     ASSERT_GT(first.snapshots(), 0u);
   }
   std::string snapshot = read(snapshot_path(path));
+  // A header without its line count is damaged: nothing after its newline is read as one.
+  const std::size_t newline = snapshot.find('\n');
+  const std::string header = snapshot.substr(0, newline);
+  write(snapshot_path(path), header.substr(0, header.rfind(' ')) + snapshot.substr(newline));
+  try {
+    DurableSession again(g.fleet(), g.options(), path, g.session.fleet, 20);
+    ADD_FAILURE() << "a snapshot without its line count was read";
+  } catch (const planner::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged header"), std::string::npos) << e.what();
+  }
   snapshot[snapshot.size() / 2] ^= 0x20;
   write(snapshot_path(path), snapshot);
   try {
