@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <thread>
 #include <vector>
 #include <iostream>
@@ -42,8 +44,33 @@ struct LoadRun {
   bool complete = false;
 };
 
+// When each line is written, in seconds from the start: none (0: as fast as the server reads),
+// `uniform` (line k at k / rate) or `clock` (at its own simulated time, the clock scaled so that
+// the lines take as long as at `rate` on average - as a fleet sends them: a tick's position
+// updates together, the releases and completions between ticks spread out over the interval).
+std::vector<double> send_times(const GeneratedSession& session, double rate, const std::string& pace) {
+  const std::size_t n = session.lines.size();
+  std::vector<double> at(n, 0.0);
+  if (rate <= 0 || n == 0) return at;
+  if (pace == "uniform") {
+    for (std::size_t k = 0; k < n; ++k) at[k] = k / rate;
+    return at;
+  }
+  std::vector<double> minutes(n, 0.0);
+  double last = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t key = session.lines[k].find("\"time\":");
+    if (key != std::string::npos) last = std::max(last, std::strtod(session.lines[k].c_str() + key + 7, nullptr));
+    minutes[k] = last;  // a line without a time is sent with the one before it
+  }
+  const double span = minutes.back() - minutes.front();
+  const double scale = span > 0 ? (n / rate) / span : 0;  // seconds per simulated minute
+  for (std::size_t k = 0; k < n; ++k) at[k] = (minutes[k] - minutes.front()) * scale;
+  return at;
+}
+
 LoadRun replay(const std::string& binary, const GeneratedSession& session, const std::string& dir,
-               bool state, double rate, std::size_t compact_after) {
+               bool state, const std::vector<double>& send_at, std::size_t compact_after) {
   using Clock = ServerProcess::Clock;
   std::filesystem::create_directories(dir);
   const std::string fleet = dir + "/fleet.yaml", journal = dir + "/load.journal";
@@ -66,7 +93,7 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
   std::vector<Clock::time_point> sent(session.lines.size());
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < session.lines.size(); ++k) {
-    if (rate > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(k / rate));
+    if (send_at[k] > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(send_at[k]));
     if (!server.write(session.lines[k])) break;
     sent[k] = Clock::now();
     written = k + 1;
@@ -120,7 +147,12 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
 }
 
 int run_load(const std::string& binary, const LiveSessionOptions& options, std::uint64_t seed,
-             const std::string& dir, double rate, std::size_t compact_after) {
+             const std::string& dir, double rate, const std::string& pace,
+             std::size_t compact_after) {
+  if (pace != "clock" && pace != "uniform") {
+    std::cerr << "bench_live: --pace is clock or uniform, not '" << pace << "'\n";
+    return 2;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const GeneratedSession session = generate_live_session(seed, options);
   const double generation =
@@ -132,12 +164,17 @@ int run_load(const std::string& binary, const LiveSessionOptions& options, std::
       "generated in process in {:.1f} s ({:.0f} events/s)\n\n",
       options.robots, options.tasks, session.tasks_done, session.lines.size(), positions,
       options.position_tick, generation, session.lines.size() / generation);
+  const std::vector<double> send_at = send_times(session, rate, pace);
+  if (rate > 0) {
+    std::cout << fmt::format("written at {} events/s on average, paced by {}\n\n", rate,
+                             pace == "clock" ? "the session's clock" : "line (uniform)");
+  }
   std::cout << fmt::format("{:<10} {:>10} {:>9} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10}\n",
                            "serve", "events", "seconds", "events/s", "p50 ms", "p99 ms", "RSS 10%",
                            "RSS max", "growth");
   bool complete = true;
   for (const bool state : {false, true}) {
-    const LoadRun run = replay(binary, session, dir, state, rate, compact_after);
+    const LoadRun run = replay(binary, session, dir, state, send_at, compact_after);
     complete = complete && run.complete;
     std::cout << fmt::format(
         "{:<10} {:>10} {:>9.2f} {:>12.0f} {:>10.3f} {:>10.3f} {:>7.1f} MB {:>7.1f} MB "
@@ -180,7 +217,12 @@ int main(int argc, char** argv) {
       "mean minutes between two task releases")(
       "side", po::value(&session.side)->default_value(session.side), "the map is side x side")(
       "rate", po::value<double>()->default_value(0),
-      "--load: events per second written (0: as fast as the server reads)")(
+      "--load: events per second written on average (0: as fast as the server reads)")(
+      "pace", po::value<std::string>()->default_value("clock"),
+      "--load with --rate: clock (each line at its simulated time, the clock scaled to the "
+      "rate: a tick's positions together, the other events spread between ticks) or uniform "
+      "(line k at k / rate: the events between two ticks come bunched after the tick's "
+      "positions)")(
       "compact-after", po::value<std::size_t>()->default_value(256),
       "--load: the server's --compact-after (0: it never lets finished tasks go)")(
       "write-session",
@@ -202,7 +244,7 @@ int main(int argc, char** argv) {
   }
   if (vm.count("load")) {
     return run_load(binary, session, first_seed, dir, vm["rate"].as<double>(),
-                    vm["compact-after"].as<std::size_t>());
+                    vm["pace"].as<std::string>(), vm["compact-after"].as<std::size_t>());
   }
   session.position_tick = 0;  // the crash test's sessions have no position updates
   int bad = 0, total_kills = 0, torn = 0;
