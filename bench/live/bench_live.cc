@@ -9,17 +9,17 @@
 //   99th percentile; the events that have replies), resident memory over the run.
 #include <fmt/format.h>
 
-#include <boost/program_options.hpp>
 #include <algorithm>
 #include <atomic>
+#include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
-#include <iostream>
 
 #include "bench/common/command_line.h"
 #include "bench/common/statistics.h"
@@ -48,7 +48,8 @@ struct LoadRun {
 // `uniform` (line k at k / rate) or `clock` (at its own simulated time, the clock scaled so that
 // the lines take as long as at `rate` on average - as a fleet sends them: a tick's position
 // updates together, the releases and completions between ticks spread out over the interval).
-std::vector<double> send_times(const GeneratedSession& session, double rate, const std::string& pace) {
+std::vector<double> send_times(const GeneratedSession& session, double rate,
+                               const std::string& pace) {
   const std::size_t n = session.lines.size();
   std::vector<double> at(n, 0.0);
   if (rate <= 0 || n == 0) return at;
@@ -60,7 +61,8 @@ std::vector<double> send_times(const GeneratedSession& session, double rate, con
   double last = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t key = session.lines[k].find("\"time\":");
-    if (key != std::string::npos) last = std::max(last, std::strtod(session.lines[k].c_str() + key + 7, nullptr));
+    if (key != std::string::npos)
+      last = std::max(last, std::strtod(session.lines[k].c_str() + key + 7, nullptr));
     minutes[k] = last;  // a line without a time is sent with the one before it
   }
   const double span = minutes.back() - minutes.front();
@@ -93,7 +95,8 @@ LoadRun replay(const std::string& binary, const GeneratedSession& session, const
   std::vector<Clock::time_point> sent(session.lines.size());
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < session.lines.size(); ++k) {
-    if (send_at[k] > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(send_at[k]));
+    if (send_at[k] > 0)
+      std::this_thread::sleep_until(t0 + std::chrono::duration<double>(send_at[k]));
     if (!server.write(session.lines[k])) break;
     sent[k] = Clock::now();
     written = k + 1;
@@ -222,9 +225,8 @@ int main(int argc, char** argv) {
       "--load with --rate: clock (each line at its simulated time, the clock scaled to the "
       "rate: a tick's positions together, the other events spread between ticks) or uniform "
       "(line k at k / rate: the events between two ticks come bunched after the tick's "
-      "positions)")(
-      "compact-after", po::value<std::size_t>()->default_value(256),
-      "--load: the server's --compact-after (0: it never lets finished tasks go)")(
+      "positions)")("compact-after", po::value<std::size_t>()->default_value(256),
+                    "--load: the server's --compact-after (0: it never lets finished tasks go)")(
       "write-session",
       "--load: only write the session (DIR/fleet.yaml, DIR/session.jsonl) to "
       "replay by hand, e.g. under a profiler: fleetplan serve DIR/fleet.yaml < DIR/session.jsonl");

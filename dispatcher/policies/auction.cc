@@ -4,6 +4,7 @@
 // and deferral rows for actions that are not ready. Only real robots' wins are assignments; a
 // prospective robot's or a deferral row's win leaves the action on offer.
 #include <algorithm>
+#include <vector>
 
 #include "dispatcher/policies/auction_round.h"
 #include "dispatcher/policies/scaled_auction.h"
@@ -18,17 +19,47 @@ class AuctionPolicy : public Policy {
   std::string name() const override { return "auction"; }
   bool plans_ahead() const override { return options_.plan_ahead; }
   bool values_time() const override { return true; }
+  int candidates_per_action() const override {
+    // The simulator's selection needs values strictly falling in start, completion and waiting
+    // (a weight of 0 would tie rows it takes as beaten).
+    if (!options_.select_rows || !(options_.emergency_weight > 0) || !options_.waiting_cost ||
+        !(options_.wait_weight > 0)) {
+      return 0;
+    }
+    return static_cast<int>(options_.candidates_per_action);
+  }
 
   RoundAssignment allocate(const RoundProblem& problem) override {
     timed_values(problem, options_, timed_);
     const TimedValues& timed = timed_;
     double epsilon = problem.epsilon;
     if (options_.epsilon_minutes > 0) epsilon = std::min(epsilon, options_.epsilon_minutes);
+    // Only the rows with something to bid on take part (a large fleet's far robots have
+    // nothing, and the rows the simulator left out would have had nothing: the auction is the
+    // same without them). Column by column, as the matrix is laid out.
+    std::vector<char> bids(timed.rows, 0);
+    for (int j = 0; j < timed.cols; ++j) {
+      const double* column = timed.values().col(j).data();
+      for (int i = 0; i < timed.rows; ++i) bids[i] |= column[i] > 0;
+    }
+    std::vector<int> bidders;
+    for (int i = 0; i < timed.rows; ++i) {
+      if (bids[i]) bidders.push_back(i);
+    }
+    const bool all = static_cast<int>(bidders.size()) == timed.rows;
+    if (!all) bidding_ = timed.values()(bidders, Eigen::all);
+    const Eigen::Ref<const Eigen::MatrixXd> values =
+        all ? timed.values() : Eigen::Ref<const Eigen::MatrixXd>(bidding_);
     // The plain forward auction first; a round that turns into a price war (more bids than a
     // few per row and action) is solved again with epsilon-scaling.
-    AuctionRoundResult result = auction_round(
-        timed.values(), epsilon, kPlainAuctionBidsPerEntry * (timed.rows + timed.cols));
-    if (!result.complete) result = scaled_auction_round(timed.values(), epsilon);
+    const long long budget = kPlainAuctionBidsPerEntry * (values.rows() + values.cols());
+    AuctionRoundResult result = auction_round(values, epsilon, budget);
+    if (!result.complete) result = scaled_auction_round(values, epsilon);
+    if (!all) {
+      for (int& i : result.robot_of_action) {
+        if (i >= 0) i = bidders[i];
+      }
+    }
     const int n = static_cast<int>(problem.robots.size());
     RoundAssignment answer;
     answer.robot_of_action.assign(problem.actions.size(), -1);
@@ -37,10 +68,7 @@ class AuctionPolicy : public Policy {
       if (i >= 0 && i < n && !problem.robots[i].prospective) answer.robot_of_action[j] = i;
       if (i >= n) answer.wake_at = std::min(answer.wake_at, timed.wake[i - n]);  // put off
     }
-    for (int i = 0; i < n; ++i) {
-      if (!problem.robots[i].prospective && (timed.values().row(i).array() > 0).any())
-        ++answer.bidders;
-    }
+    for (int i = 0; i < n; ++i) answer.bidders += !problem.robots[i].prospective && bids[i];
     answer.iterations = result.bids;
     answer.total_value = assignment_value(timed.values(), answer.robot_of_action);
     return answer;
@@ -49,6 +77,7 @@ class AuctionPolicy : public Policy {
  private:
   TimedValueOptions options_;
   TimedValues timed_;  // its storage is reused from round to round
+  Eigen::MatrixXd bidding_;  // the rows of timed_'s values with something to bid on
 };
 
 }  // namespace

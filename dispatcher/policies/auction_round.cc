@@ -16,7 +16,16 @@ struct Offer {
   int action;
   double value;
 };
-using Offers = std::vector<std::vector<Offer>>;
+// Every robot's offers in one array: robot i's are [first[i], first[i + 1]).
+struct Offers {
+  std::vector<int> first;
+  std::vector<Offer> all;
+  int robots() const { return static_cast<int>(first.size()) - 1; }
+  bool empty(int i) const { return first[i] == first[i + 1]; }
+  Offer* begin(int i) { return all.data() + first[i]; }
+  const Offer* begin(int i) const { return all.data() + first[i]; }
+  int size(int i) const { return first[i + 1] - first[i]; }
+};
 
 // How many of a robot's best offers are kept sorted: bids rarely look further.
 constexpr int kSorted = 32;
@@ -24,14 +33,14 @@ constexpr int kSorted = 32;
 // The auction from an empty assignment at the given prices (algorithm 1, Jacobi form).
 void run_phase(const Offers& offers, double epsilon, long long max_bids,
                AuctionRoundResult& result) {
-  const int n = static_cast<int>(offers.size());
+  const int n = offers.robots();
   const int m = static_cast<int>(result.prices.size());
   Eigen::VectorXd& prices = result.prices;
   result.robot_of_action.assign(m, -1);
   result.action_of_robot.assign(n, -1);
   std::vector<int> free_robots;
   for (int i = 0; i < n; ++i) {
-    if (!offers[i].empty()) free_robots.push_back(i);
+    if (!offers.empty(i)) free_robots.push_back(i);
   }
   std::vector<double> best_bid(m, kNone);
   std::vector<int> best_bidder(m, -1);
@@ -54,9 +63,10 @@ void run_phase(const Offers& offers, double epsilon, long long max_bids,
       // offers[i] starts with its kSorted best values in descending order (see below): once a
       // value is no more than max(second, 0), no action after it can change the bid (prices
       // are >= 0, so net <= value), and the scan stops.
-      const std::vector<Offer>& list = offers[i];
-      const int sorted = std::min<int>(kSorted, static_cast<int>(list.size()));
-      for (int k = 0; k < static_cast<int>(list.size()); ++k) {
+      const Offer* list = offers.begin(i);
+      const int size = offers.size(i);
+      const int sorted = std::min<int>(kSorted, size);
+      for (int k = 0; k < size; ++k) {
         const double limit = std::max(second, 0.0);
         if ((k < sorted && list[k].value <= limit) ||
             (k == sorted && list[sorted - 1].value <= limit)) {
@@ -115,24 +125,31 @@ AuctionRoundResult auction_round(const Eigen::Ref<const Eigen::MatrixXd>& values
   if (!(epsilon > 0)) throw std::invalid_argument("auction_round: epsilon must be positive");
   const int n = static_cast<int>(values.rows());
   const int m = static_cast<int>(values.cols());
-  Offers offers(n);
-  const Eigen::MatrixXd by_robot = values.transpose();  // column i: robot i's values, contiguous
-  for (int i = 0; i < n; ++i) {
-    const double* row = by_robot.col(i).data();
-    std::vector<Offer>& list = offers[i];
-    list.reserve(static_cast<std::size_t>((by_robot.col(i).array() > 0).count()));
-    for (int j = 0; j < m; ++j) {
-      if (row[j] > 0) list.push_back(Offer{j, row[j]});
+  // The positive values, column by column as they are laid out, into each robot's offers.
+  Offers offers;
+  offers.first.assign(n + 1, 0);
+  for (int j = 0; j < m; ++j) {
+    const double* column = values.col(j).data();
+    for (int i = 0; i < n; ++i) offers.first[i + 1] += column[i] > 0;
+  }
+  for (int i = 0; i < n; ++i) offers.first[i + 1] += offers.first[i];
+  offers.all.resize(offers.first[n]);
+  std::vector<int> fill(offers.first.begin(), offers.first.end() - 1);
+  for (int j = 0; j < m; ++j) {  // each robot's in increasing action order
+    const double* column = values.col(j).data();
+    for (int i = 0; i < n; ++i) {
+      if (column[i] > 0) offers.all[fill[i]++] = Offer{j, column[i]};
     }
   }
-  for (std::vector<Offer>& list : offers) {
-    const auto by_value = [](const Offer& a, const Offer& b) {
-      return a.value > b.value || (a.value == b.value && a.action < b.action);
-    };
-    const int sorted = std::min<int>(kSorted, static_cast<int>(list.size()));
+  const auto by_value = [](const Offer& a, const Offer& b) {
+    return a.value > b.value || (a.value == b.value && a.action < b.action);
+  };
+  for (int i = 0; i < n; ++i) {
+    const int sorted = std::min<int>(kSorted, offers.size(i));
     if (sorted == 0) continue;
-    std::nth_element(list.begin(), list.begin() + (sorted - 1), list.end(), by_value);
-    std::sort(list.begin(), list.begin() + sorted, by_value);
+    Offer* list = offers.begin(i);
+    std::nth_element(list, list + (sorted - 1), list + offers.size(i), by_value);
+    std::sort(list, list + sorted, by_value);
   }
   AuctionRoundResult result;
   result.prices = Eigen::VectorXd::Zero(m);

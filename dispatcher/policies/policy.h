@@ -90,6 +90,11 @@ struct RoundProblem {
   Eigen::MatrixXd arrival;
   Eigen::MatrixXd span;
   Eigen::MatrixXd delay;
+  // Empty: every row is to be valued for every action. Else, for a policy that values each
+  // action by its best few rows (Policy::candidates_per_action), per action the rows that can be
+  // among them, in increasing order: the times are filled for those pairs only, and the others
+  // are worth nothing to it (sim/row_selection.h).
+  std::vector<std::vector<int>> rows_of_action;
 };
 
 struct RoundAssignment {
@@ -116,6 +121,12 @@ class Policy {
   // Whether the policy reads the times of the round (arrival, span, delay, ready, tail, the
   // candidates' free_at and displaced work); the simulator works them out only then.
   virtual bool values_time() const { return false; }
+  // > 0: the policy values each action by its best this many rows only, and a row's value, when
+  // it has no held work (Candidate::displaces false), falls strictly as its start or its
+  // completion come later and as it waits longer. The simulator then values each action for
+  // the rows that can be among its best only (RoundProblem::rows_of_action, sim/row_selection.h):
+  // the answer is the same, and a round of a large fleet costs a fraction. 0: every row.
+  virtual int candidates_per_action() const { return 0; }
 };
 
 // Values of eq. 9, v_ij = c_ij * price_base_j * Priority_j - d_ij, under the bidder rules:

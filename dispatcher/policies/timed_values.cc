@@ -181,12 +181,18 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
   std::vector<double> deferred_completion(m, std::numeric_limits<double>::infinity());
   std::vector<double> deferred_leave(m, 0.0);
   std::vector<double> column;
+  std::vector<double> reach(n);  // per row of the column: what T must exceed for the pair
   double latest = now;  // for the horizon, below
+  // The rows to value each action for: all, or those the simulator listed (rows_of_action).
+  const bool listed = !problem.rows_of_action.empty();
+  std::vector<int> every(listed ? 0 : n);
+  for (int i = 0; i < static_cast<int>(every.size()); ++i) every[i] = i;
   for (int j = 0; j < m; ++j) {
     const OfferedAction& action = problem.actions[j];
     const double deadline = action.task.deadline;
     double* out_column = &out.storage(0, j);
-    for (int i = 0; i < n; ++i) {
+    const std::vector<int>& rows = listed ? problem.rows_of_action[j] : every;
+    for (int i : rows) {
       const Candidate& robot = problem.robots[i];
       if (!takes_part[i] || problem.suitability(i, j) <= 0 || !allowed(robot, action, now)) {
         continue;
@@ -204,9 +210,9 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
              displaced_cost[i];
       }
       out_column[i] = -cost(weight[j], deadline, c) - std::min(kLatest, x);
-      // The horizon T: every allowed pair must be worth more than 0. f_j(T) - f_j(C) >=
+      // For the horizon T: every pair left must be worth more than 0. f_j(T) - f_j(C) >=
       // w_j (T - C) (f_j rises at least at w_j per minute), so T > C_ij + extra_ij / w_j will do.
-      latest = std::min(kLatest, std::max(latest, c + std::min(kLatest, x) / weight[j]));
+      reach[i] = std::min(kLatest, c + std::min(kLatest, x) / weight[j]);
       if (!robot.prospective && action.ready > now) {
         const double leave = action.ready - (arrival - robot.free_at);
         const double later =
@@ -227,7 +233,7 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
       // large fleet lose to its top at once; a 1000-robot column costs about n comparisons).
       column.clear();
       int allowed_rows = 0;
-      for (int i = 0; i < n; ++i) {
+      for (int i : rows) {
         const double v = out_column[i];
         if (v == kNone) continue;
         ++allowed_rows;
@@ -241,14 +247,21 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
         }
       }
       if (allowed_rows > keep) {
+        // Those above the keep-th largest value stay, and of those tied with it the first in
+        // order, up to `keep` in all.
         const double threshold = column.front();
-        int at_threshold = 0;  // of rows tied at the threshold, the first stays
-        for (int i = 0; i < n; ++i) {
+        int tied = keep;
+        for (int i : rows) tied -= out_column[i] > threshold;
+        for (int i : rows) {
           if (out_column[i] > threshold) continue;
-          if (out_column[i] == threshold && at_threshold++ == 0) continue;
+          if (out_column[i] == threshold && tied-- > 0) continue;
           out_column[i] = kNone;
         }
       }
+    }
+    // T over the pairs left (those cut above cannot win, and a round without them is the same).
+    for (int i : rows) {
+      if (out_column[i] != kNone) latest = std::max(latest, reach[i]);
     }
   }
   // Deferral rows: actions not ready that some robot free now could still reach in time if it
@@ -271,7 +284,10 @@ void timed_values(const RoundProblem& problem, const TimedValueOptions& options,
   for (int j = 0; j < m; ++j) {
     at_horizon[j] = cost(weight[j], problem.actions[j].task.deadline, out.horizon);
   }
-  partial.rowwise() += at_horizon.transpose();  // -infinity stays -infinity
+  for (int j = 0; j < m; ++j) {  // the rows valued (the others stay at -infinity)
+    double* out_column = &out.storage(0, j);
+    for (int i : listed ? problem.rows_of_action[j] : every) out_column[i] += at_horizon[j];
+  }
   out.storage.block(n, 0, deferrals, m).setConstant(kNone);
   for (int k = 0; k < deferrals; ++k) {
     const int j = out.deferred_action[k];

@@ -9,11 +9,12 @@
 // at S_ij = max(arrival_ij, ready_j), finishes its binding group at S_ij + span_ij and, if the
 // rest of the task runs without delay, the task at C_ij = S_ij + span_ij + tail_j. The value of
 // the pair is what that completion saves against putting the action off until the round's
-// horizon T (later than any completion on offer):
+// horizon T (later than every completion on offer, of the pairs kept; see below):
 //   v_ij = f_j(T) - f_j(C_ij) - wait_weight * max(0, ready_j - arrival_ij) - displaced_ij
 // displaced_ij = g(C_h + delay_ij) - g(C_h) is the same cost for the task of the held work a
 // win puts off (a waiting robot's next action, an action an emergency preempts). T is chosen so
-// that every allowed pair is worth more than 0: an action some robot can do is always worth
+// that every allowed pair kept (each action keeps its best candidates_per_action, below; the
+// others are worth nothing) is worth more than 0: an action some robot can do is always worth
 // taking, whatever the map's units, the distances or price_base (never starves: of two actions
 // competing for one robot, the older one's weight keeps growing, so it wins in the end).
 //
@@ -60,6 +61,10 @@ struct TimedValueOptions {
   double wake_minutes = 0.05;   // no deferral for a decision due sooner than this
   // Each action is valued by its best this many candidates only (0: all of them).
   double candidates_per_action = 16;
+  // The simulator leaves out of a round the rows this cut would drop for sure
+  // (sim/row_selection.h): the same answer at a fraction of the cost in a large fleet. Off:
+  // every row is valued (for the test that the answers are the same).
+  bool select_rows = true;
   // The auction's epsilon in task-minutes, at most (a scenario's `auction.epsilon` is for eq. 9's
   // price units; a round is solved to within (rows + actions) * epsilon).
   double epsilon_minutes = 0.001;

@@ -5,6 +5,7 @@ add_library(fleetplan_sim
   simulator.cc
   engine.cc
   estimates.cc
+  row_selection.cc
   execution.cc
   external.cc
   faults.cc

@@ -18,6 +18,7 @@
 #include <limits>
 
 #include "dispatcher/sim/estimates.h"
+#include "dispatcher/sim/row_selection.h"
 
 namespace fleetplan::dispatcher::sim_detail {
 namespace {
@@ -191,32 +192,32 @@ void Estimates::group_extent(int rep, double* duration, double* distance) const 
 
 // The times of the round problem for the policies that value time: per action its ready time,
 // task and tail; per robot its free time and held work; per pair arrival, span and delay.
-void Estimates::fill_round_times(RoundProblem& problem) {
+void Estimates::fill_round_times(RoundProblem& problem, int keep) {
+  prepare_round(problem);
+  if (keep > 0 && static_cast<int>(problem.robots.size()) > keep) select_rows(problem, keep);
+  fill_pair_times(problem);
+}
+
+void Estimates::prepare_round(RoundProblem& problem) {
   begin_estimates();
   const int n = static_cast<int>(problem.robots.size());
   const int m = static_cast<int>(problem.actions.size());
-  std::vector<double> group_duration(m), group_distance(m);
+  group_duration_.assign(m, 0.0);
+  group_distance_.assign(m, 0.0);
   for (int j = 0; j < m; ++j) {
     OfferedAction& offered = problem.actions[j];
     const int id = offered.id;
     offered.task = task_timing(view_.actions[id].task);
     offered.ready = expected_ready(id);
     offered.tail = tail_after(id);
-    group_extent(id, &group_duration[j], &group_distance[j]);
+    group_extent(id, &group_duration_[j], &group_distance_[j]);
   }
-  // Where and when each robot would leave from.
-  struct Origin {
-    Location from;
-    double leave = 0;
-    double road_rest = 0;  // a road map trip it must finish first (minutes)
-    int held = -1;         // the held work a win puts off
-  };
-  std::vector<Origin> origins(n);
+  origins_.assign(n, Origin{});
   for (int i = 0; i < n; ++i) {
     Candidate& candidate = problem.robots[i];
     const int r = candidate.robot;
     const RobotRun& run = view_.robots[r];
-    Origin& o = origins[i];
+    Origin& o = origins_[i];
     o.leave = view_.now;
     if (candidate.prospective) {
       plan_robot(r);
@@ -237,20 +238,86 @@ void Estimates::fill_round_times(RoundProblem& problem) {
       candidate.displaced_completion = expected_completion(view_.actions[o.held].task);
     }
   }
+}
+
+// The rows worth valuing per action (row_selection.h); a row listed for none leaves the round.
+void Estimates::select_rows(RoundProblem& problem, int keep) {
+  const int n = static_cast<int>(problem.robots.size());
+  const int m = static_cast<int>(problem.actions.size());
+  std::vector<SelectionRow> rows(n);
+  for (int i = 0; i < n; ++i) {
+    const Origin& o = origins_[i];
+    const Candidate& candidate = problem.robots[i];
+    const Robot& robot = view_.scenario.robots[candidate.robot];
+    SelectionRow& row = rows[i];
+    row.from = o.from.point;
+    row.leave = o.leave + o.road_rest;
+    row.free_at = candidate.free_at;
+    row.speed = robot.is_fixed() ? 0 : robot.speed;
+    row.plain =
+        o.held < 0 && (candidate.prospective || candidate.availability == Availability::kAvailable);
+    row.prospective = candidate.prospective;
+  }
+  std::vector<SelectionAction> actions(m);
+  for (int j = 0; j < m; ++j) {
+    const OfferedAction& offered = problem.actions[j];
+    actions[j] = {view_.actions[offered.id].action->location.point, offered.ready,
+                  group_duration_[j], group_distance_[j], offered.tail};
+  }
+  RowTravel road_travel;
+  if (view_.scenario.map.is_road_map()) {
+    road_travel = [&](int i, int j) {
+      return travel_minutes(problem.robots[i].robot, origins_[i].from,
+                            view_.actions[problem.actions[j].id].action->location);
+    };
+  }
+  std::vector<std::vector<int>> listed =
+      sim_detail::select_rows(rows, actions, problem.suitability, keep, road_travel);
+  // The rows listed somewhere, numbered anew in their order.
+  std::vector<int> number(n, -1), kept;
+  for (const std::vector<int>& column : listed) {
+    for (int i : column) number[i] = 0;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (number[i] < 0) continue;
+    number[i] = static_cast<int>(kept.size());
+    kept.push_back(i);
+  }
+  for (std::vector<int>& column : listed) {
+    for (int& i : column) i = number[i];
+  }
+  problem.rows_of_action = std::move(listed);
+  if (kept.empty() || static_cast<int>(kept.size()) == n) return;  // nothing to value, or all
+  for (int k = 0; k < static_cast<int>(kept.size()); ++k) {
+    problem.robots[k] = problem.robots[kept[k]];
+    origins_[k] = origins_[kept[k]];
+  }
+  problem.robots.resize(kept.size());
+  origins_.resize(kept.size());
+  const Eigen::MatrixXd suitability = problem.suitability(kept, Eigen::all);
+  problem.suitability = suitability;
+}
+
+void Estimates::fill_pair_times(RoundProblem& problem) {
+  const int n = static_cast<int>(problem.robots.size());
+  const int m = static_cast<int>(problem.actions.size());
   problem.arrival.setConstant(n, m, kInfinity);
   problem.span.setZero(n, m);
   problem.delay.setZero(n, m);
+  const bool listed = !problem.rows_of_action.empty();
   for (int j = 0; j < m; ++j) {  // column by column, as the matrices are laid out
     const int id = problem.actions[j].id;
     const Location& where = view_.actions[id].action->location;
     const bool action_ready = view_.ready(id);
-    for (int i = 0; i < n; ++i) {
+    const int count = listed ? static_cast<int>(problem.rows_of_action[j].size()) : n;
+    for (int k = 0; k < count; ++k) {
+      const int i = listed ? problem.rows_of_action[j][k] : k;
       if (problem.suitability(i, j) <= 0) continue;
       const Candidate& candidate = problem.robots[i];
       const int r = candidate.robot;
       const Robot& robot = view_.scenario.robots[r];
       const RobotRun& run = view_.robots[r];
-      const Origin& o = origins[i];
+      const Origin& o = origins_[i];
       const int held = o.held;
       const double speed = robot.is_fixed() ? 0 : robot.speed;
       double arrival = o.leave + o.road_rest + travel_minutes(r, o.from, where);
@@ -262,7 +329,7 @@ void Estimates::fill_round_times(RoundProblem& problem) {
             expected_finish(held) + travel_minutes(r, view_.actions[held].action->location, where);
       }
       problem.arrival(i, j) = arrival;
-      problem.span(i, j) = group_duration[j] + (speed > 0 ? group_distance[j] / speed : 0);
+      problem.span(i, j) = group_duration_[j] + (speed > 0 ? group_distance_[j] / speed : 0);
       if (held >= 0 && !after_held) {
         const int last = view_.actions[id].group.back();
         const double back = std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +

@@ -46,12 +46,24 @@ class Estimates {
   explicit Estimates(View view) : view_(std::move(view)) {}
 
   // A round's times: per action its ready time, task and tail; per robot its free time and held
-  // work; per pair arrival, span and delay (where suitability > 0). Starts a fresh memo.
-  void fill_round_times(RoundProblem& problem);
+  // work; per pair arrival, span and delay (where suitability > 0). Starts a fresh memo. With
+  // keep > 0 (Policy::candidates_per_action: the policy values each action by its best `keep`
+  // rows only), first drops the rows that cannot be among any action's best (select_rows).
+  void fill_round_times(RoundProblem& problem, int keep = 0);
   // Compaction (compaction.cc): the memo is per round, and the actions are numbered anew.
   void forget() { std::vector<Estimate>().swap(estimates_); }
 
  private:
+  // Where and when a row's robot would leave from.
+  struct Origin {
+    Location from;
+    double leave = 0;
+    double road_rest = 0;  // a road map trip it must finish first (minutes)
+    int held = -1;         // the held work a win puts off
+  };
+  void prepare_round(RoundProblem& problem);  // per action and per row; origins_
+  void select_rows(RoundProblem& problem, int keep);
+  void fill_pair_times(RoundProblem& problem);
   void begin_estimates();
   double expected_finish(int action);
   double expected_ready(int action);  // its predecessors all expected done (>= now)
@@ -67,6 +79,9 @@ class Estimates {
   std::uint64_t estimate_stamp_ = 0;
   std::vector<Estimate> estimates_;  // per action
   std::vector<RobotPlan> robot_plans_;
+  // The round being built: per row, and per action its binding group's work and travel.
+  std::vector<Origin> origins_;
+  std::vector<double> group_duration_, group_distance_;
 };
 
 }  // namespace fleetplan::dispatcher::sim_detail

@@ -218,23 +218,26 @@ void Offers::fill_values(RoundProblem& problem, const std::vector<char>& waiting
   if (distances) {
     for (int i = 0; i < n; ++i) origins.push_back(bid_origin(problem.robots[i].robot));
   }
+  std::vector<int> robot_of(n);  // the rows' robots, packed (the loop below is a round's hottest)
+  for (int i = 0; i < n; ++i) robot_of[i] = problem.robots[i].robot;
   for (int j = 0; j < m; ++j) {
     const int id = problem.actions[j].id;
     const bool is_ready = view_.ready(id);
-    const std::vector<double>& capable = view_.actions[id].suitability;  // 0: never this robot
+    const double* capable = view_.actions[id].suitability.data();  // 0: never this robot
     // Only a temporal plan's actions can be separated (asked once per action, not per pair).
     const bool separable = view_.temporal.temporal(view_.actions[id].task);
+    double* column = &problem.suitability(0, j);
     for (int i = 0; i < n; ++i) {
       // A waiting robot may serve another action and come back (docs/method.md) - one it can start
       // on arrival. Taking one that must wait too would only park it elsewhere, holding work
       // other robots could do.
       if (waiting[i] && !is_ready) continue;
-      const int r = problem.robots[i].robot;
+      const int r = robot_of[i];
       const double c = capable[r];
       if (c <= 0) continue;
       // Separated actions never on one robot at once: c = 0 for every policy (temporal plans).
       if (separable && view_.temporal.separation_blocks(r, id)) continue;
-      problem.suitability(i, j) = c;
+      column[i] = c;
       if (distances) problem.distance(i, j) = bid_distance(origins[i], id);
     }
   }
@@ -265,7 +268,9 @@ Offers::Round Offers::run(bool may_defer) {
   add_candidates(problem, waiting);
   if (problem.robots.empty()) return round;
   fill_values(problem, waiting);
-  if (policy_->values_time()) view_.estimates.fill_round_times(problem);
+  if (policy_->values_time()) {
+    view_.estimates.fill_round_times(problem, policy_->candidates_per_action());
+  }
   round.answer = policy_->allocate(problem);
   round.held = true;
   return round;
