@@ -126,7 +126,7 @@ std::vector<std::vector<int>> select_rows(const std::vector<SelectionRow>& rows,
   std::vector<int> late, early;
   Least late_start(keep), late_finish(keep), early_wait(keep), early_finish(keep);
   std::vector<std::vector<int>> listed(m);
-  std::vector<std::pair<double, int>> by_leave;
+  std::vector<int> deferrable;  // early rows of robots free now
   for (int j = 0; j < m; ++j) {
     const SelectionAction& action = actions[j];
     const double* capable = &suitability(0, j);
@@ -236,28 +236,27 @@ std::vector<std::vector<int>> select_rows(const std::vector<SelectionRow>& rows,
       }
       // The deferral's robot for every moment: of the robots free now that could leave after
       // it, the first in order finishing soonest (timed_values' completion on) or the first in
-      // order (off) - the rows whose (finish, row), or row, beats all that may leave later.
-      by_leave.clear();
+      // order (off). From the earliest moment on: the one chosen among all, then among those
+      // that may leave later than it, and so on (a few rounds: each is a record).
+      deferrable.clear();
       for (int i : early) {
-        if (!rows[i].prospective) by_leave.emplace_back(-leave[i], i);
+        if (!rows[i].prospective) deferrable.push_back(i);
       }
-      std::sort(by_leave.begin(), by_leave.end());
-      std::pair<double, int> best_finish{kInfinity, n};
-      int best_row = n;
-      for (std::size_t a = 0; a < by_leave.size();) {
-        std::size_t b = a;  // the rows that may leave as late: [a, b)
-        std::pair<double, int> group_finish{kInfinity, n};
-        int group_row = n;
-        for (; b < by_leave.size() && by_leave[b].first == by_leave[a].first; ++b) {
-          const int i = by_leave[b].second;
-          group_finish = std::min(group_finish, std::pair<double, int>{finish[i], i});
-          group_row = std::min(group_row, i);
+      for (const bool by_finish : {true, false}) {
+        for (double after = -kInfinity;;) {
+          int chosen = -1;
+          for (int i : deferrable) {
+            if (!(leave[i] > after)) continue;
+            if (chosen < 0 || (by_finish ? (finish[i] < finish[chosen] ||
+                                            (finish[i] == finish[chosen] && i < chosen))
+                                         : i < chosen)) {
+              chosen = i;
+            }
+          }
+          if (chosen < 0) break;
+          out.push_back(chosen);
+          after = leave[chosen];
         }
-        if (group_finish < best_finish) out.push_back(group_finish.second);
-        if (group_row < best_row) out.push_back(group_row);
-        best_finish = std::min(best_finish, group_finish);
-        best_row = std::min(best_row, group_row);
-        a = b;
       }
     }
     std::sort(out.begin(), out.end());

@@ -68,6 +68,28 @@ TEST(TimedValuesTest, TheRobotThatFinishesFirstWins) {
   EXPECT_EQ(make_auction_policy()->allocate(problem).robot_of_action, std::vector<int>{1});
 }
 
+// Each action keeps its best candidates_per_action rows; of rows tied with the last of them, the
+// first in order - up to that many in all (it once kept one of the tied rows only), and the
+// listed rows only when the simulator lists them.
+TEST(TimedValuesTest, TheCandidateCutFillsUpWithTiedRows) {
+  TimedValueOptions options;
+  options.candidates_per_action = 3;
+  RoundProblem problem = round_with({2, 5, 5, 1, 5, 5, 9});
+  const auto kept = [&] {
+    const TimedValues timed = timed_values(problem, options);
+    std::vector<int> rows;
+    for (int i = 0; i < timed.rows; ++i) {
+      if (timed.values()(i, 0) > -std::numeric_limits<double>::infinity()) rows.push_back(i);
+    }
+    return rows;
+  };
+  EXPECT_EQ(kept(), (std::vector<int>{0, 1, 3}));  // 1 and 2, then the first of the 5s
+  problem = round_with({5, 5, 5, 5, 9});
+  EXPECT_EQ(kept(), (std::vector<int>{0, 1, 2}));
+  problem.rows_of_action = {{1, 3, 4}};
+  EXPECT_EQ(kept(), (std::vector<int>{1, 3, 4}));
+}
+
 // A deadline that cannot be met is still served, as early as possible: the value rises by
 // (1 + lateness_weight) per minute saved once late.
 TEST(TimedValuesTest, ALateTaskIsServedAsEarlyAsPossible) {
