@@ -21,9 +21,10 @@ class AuctionPolicy : public Policy {
   bool values_time() const override { return true; }
   int candidates_per_action() const override {
     // The simulator's selection needs values strictly falling in start, completion and waiting
-    // (a weight of 0 would tie rows it takes as beaten).
-    if (!options_.select_rows || !(options_.emergency_weight > 0) || !options_.waiting_cost ||
-        !(options_.wait_weight > 0)) {
+    // (a weight of 0, or one so small that rounding loses it, would tie rows it takes as beaten).
+    constexpr double kLeast = 1e-3;
+    if (!options_.select_rows || !(options_.emergency_weight >= kLeast) || !options_.waiting_cost ||
+        !(options_.wait_weight >= kLeast)) {
       return 0;
     }
     return static_cast<int>(options_.candidates_per_action);

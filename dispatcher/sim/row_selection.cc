@@ -225,12 +225,15 @@ std::vector<std::vector<int>> select_rows(const std::vector<SelectionRow>& rows,
     if (static_cast<int>(early.size()) <= keep) {
       out.insert(out.end(), early.begin(), early.end());
     } else {
-      // An early row is beaten when `keep` early rows wait less and finish no later.
-      std::vector<std::pair<double, double>> sets;
-      for (const Least* set : {&early_wait, &early_finish}) sets.push_back(set->last(wait, finish));
+      // An early row is beaten when `keep` early rows wait less and finish no later. Less by a
+      // margin on the clock's scale (the ready time's), as a start is later: waiting counts in
+      // the value beside completion costs of that scale.
+      const std::pair<double, double> sets[2] = {early_wait.last(wait, finish),
+                                                 early_finish.last(wait, finish)};
+      const double slack = margin(action.ready);
       for (int i : early) {
-        const bool beaten = std::any_of(sets.begin(), sets.end(), [&](const auto& set) {
-          return beyond(wait[i], set.first) && finish[i] >= set.second;
+        const bool beaten = std::any_of(std::begin(sets), std::end(sets), [&](const auto& set) {
+          return wait[i] > set.first + slack && finish[i] >= set.second;
         });
         if (!beaten) out.push_back(i);
       }
