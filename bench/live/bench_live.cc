@@ -7,6 +7,9 @@
 //   replayed through the server as fast as it reads (or at --rate events/s), without and with
 //   --state: events per second, the time from an event written to its last reply read (median,
 //   99th percentile; the events that have replies), resident memory over the run.
+// - --load --in-process: the same session through a LiveSession in this process, each line
+//   timed on its own (no pipe, no queue): per kind of event its count, median, 99th percentile
+//   and longest - what the server spends on each.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -25,6 +28,8 @@
 #include "bench/common/statistics.h"
 #include "bench/live/crash_harness.h"
 #include "bench/live/server_process.h"
+#include "dispatcher/live/fleet_reader.h"
+#include "dispatcher/live/protocol.h"
 
 namespace po = boost::program_options;
 using namespace fleetplan::bench;
@@ -195,6 +200,50 @@ int run_load(const std::string& binary, const LiveSessionOptions& options, std::
   return complete ? 0 : 1;
 }
 
+// Each line of the session through an in-process LiveSession, timed on its own; a table by
+// kind of event (the line's "event").
+int run_in_process(const LiveSessionOptions& options, std::uint64_t seed,
+                   std::size_t compact_after) {
+  const GeneratedSession session = generate_live_session(seed, options);
+  fleetplan::dispatcher::LiveOptions live;
+  live.policy = options.policy;
+  live.compact_after = compact_after;
+  fleetplan::dispatcher::LiveSession server(
+      fleetplan::dispatcher::read_fleet(session.fleet, "generated-fleet.yaml"), live);
+  std::vector<std::string> kinds;
+  std::vector<std::vector<double>> times;
+  std::size_t replies = 0;
+  for (const std::string& line : session.lines) {
+    const auto t0 = std::chrono::steady_clock::now();
+    replies += server.handle_line(line).size();
+    const double ms =
+        1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::size_t key = line.find("\"event\":\"");
+    const std::string kind =
+        key == std::string::npos ? "?" : line.substr(key + 9, line.find('"', key + 9) - (key + 9));
+    const auto it = std::find(kinds.begin(), kinds.end(), kind);
+    if (it == kinds.end()) {
+      kinds.push_back(kind);
+      times.emplace_back();
+    }
+    times[static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin())]
+        .push_back(ms);
+  }
+  std::cout << fmt::format("session: {} robots, {} tasks, {} events, {} replies\n\n",
+                           options.robots, options.tasks, session.lines.size(), replies);
+  std::cout << fmt::format("{:<14} {:>8} {:>10} {:>10} {:>10} {:>10}\n", "event", "lines",
+                           "total ms", "p50 ms", "p99 ms", "max ms");
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    double total = 0;
+    for (const double t : times[k]) total += t;
+    std::cout << fmt::format("{:<14} {:>8} {:>10.1f} {:>10.3f} {:>10.3f} {:>10.3f}\n", kinds[k],
+                             times[k].size(), total, quantile(times[k], 0.5),
+                             quantile(times[k], 0.99),
+                             *std::max_element(times[k].begin(), times[k].end()));
+  }
+  return replies == session.replies.size() - 1 ? 0 : 1;  // the generator's also count the summary
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -227,6 +276,10 @@ int main(int argc, char** argv) {
       "(line k at k / rate: the events between two ticks come bunched after the tick's "
       "positions)")("compact-after", po::value<std::size_t>()->default_value(256),
                     "--load: the server's --compact-after (0: it never lets finished tasks go)")(
+      "in-process",
+      "--load: each line through a LiveSession in this process, timed on its own: per kind of "
+      "event the median, 99th percentile and longest (what the server spends, without pipe "
+      "or queue)")(
       "write-session",
       "--load: only write the session (DIR/fleet.yaml, DIR/session.jsonl) to "
       "replay by hand, e.g. under a profiler: fleetplan serve DIR/fleet.yaml < DIR/session.jsonl");
@@ -243,6 +296,9 @@ int main(int argc, char** argv) {
     std::cout << fmt::format("{}/fleet.yaml, {}/session.jsonl: {} lines\n", dir, dir,
                              generated.lines.size());
     return lines ? 0 : 1;
+  }
+  if (vm.count("load") && vm.count("in-process")) {
+    return run_in_process(session, first_seed, vm["compact-after"].as<std::size_t>());
   }
   if (vm.count("load")) {
     return run_load(binary, session, first_seed, dir, vm["rate"].as<double>(),
