@@ -221,13 +221,13 @@ int run_in_process(const LiveSessionOptions& options, std::uint64_t seed,
     const std::size_t key = line.find("\"event\":\"");
     const std::string kind =
         key == std::string::npos ? "?" : line.substr(key + 9, line.find('"', key + 9) - (key + 9));
-    const auto it = std::find(kinds.begin(), kinds.end(), kind);
-    if (it == kinds.end()) {
+    const std::size_t k =
+        static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin());
+    if (k == kinds.size()) {
       kinds.push_back(kind);
       times.emplace_back();
     }
-    times[static_cast<std::size_t>(std::find(kinds.begin(), kinds.end(), kind) - kinds.begin())]
-        .push_back(ms);
+    times[k].push_back(ms);
   }
   std::cout << fmt::format("session: {} robots, {} tasks, {} events, {} replies\n\n",
                            options.robots, options.tasks, session.lines.size(), replies);

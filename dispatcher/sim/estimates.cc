@@ -329,7 +329,7 @@ void Estimates::fill_pair_times(RoundProblem& problem) {
             expected_finish(held) + travel_minutes(r, view_.actions[held].action->location, where);
       }
       problem.arrival(i, j) = arrival;
-      problem.span(i, j) = group_duration_[j] + (speed > 0 ? group_distance_[j] / speed : 0);
+      problem.span(i, j) = group_span(group_duration_[j], group_distance_[j], speed);
       if (held >= 0 && !after_held) {
         const int last = view_.actions[id].group.back();
         const double back = std::max(arrival, problem.actions[j].ready) + problem.span(i, j) +

@@ -16,12 +16,14 @@ constexpr double kMargin = 1e-9;  // relative: far above rounding, far below a s
 double margin(double x) {
   return kMargin * std::max(1.0, std::abs(x));
 }
+// a is later than b for sure.
 bool beyond(double a, double b) {
   return a > b + margin(b);
-}  // a later than b for sure
+}
+// A lower bound that rounding cannot beat.
 double shaved(double bound) {
   return bound - margin(bound);
-}  // a bound rounding cannot beat
+}
 
 // The `keep` rows with the least key so far (a max-heap by (key, row)), and of those the latest
 // primary time (start, or waiting) and the latest finish.
@@ -150,7 +152,7 @@ std::vector<std::vector<int>> select_rows(const std::vector<SelectionRow>& rows,
                             : road_travel  ? road_travel(i, j)
                                            : euclidean(row.from, action.at) / row.speed;
       const double arrival = row.leave + travel;
-      const double span = action.duration + (row.speed > 0 ? action.distance / row.speed : 0);
+      const double span = group_span(action.duration, action.distance, row.speed);
       start[i] = std::max(arrival, action.ready);
       finish[i] = start[i] + span + action.tail;
       if (!(finish[i] < kSane)) {

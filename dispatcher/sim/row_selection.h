@@ -48,6 +48,13 @@ struct SelectionAction {
   double tail = 0;
 };
 
+// From the start of an action until a robot at `speed` (0: fixed) has done its binding group:
+// the group's work and its travel. The one formula of the estimates and of the selection, so
+// that their times agree to the last bit.
+inline double group_span(double duration, double distance, double speed) {
+  return duration + (speed > 0 ? distance / speed : 0);
+}
+
 // Travel minutes of row i to action j (the road map's); null: the straight line at the row's
 // speed.
 using RowTravel = std::function<double(int row, int action)>;
